@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.20)
+project(irme VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Incremental-recursive mechanistic-empirical pavement analysis")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(IRME_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(IRME_BUILD_BENCHMARKS "Build the Google Benchmark suite (irme_bench)" ${PROJECT_IS_TOP_LEVEL})
+option(IRME_WERROR "Treat compiler warnings as errors" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+include(cmake/irme_module.cmake)
+
+add_subdirectory(src/irme)
+add_subdirectory(src/cli)
+
+if(IRME_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(IRME_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,16 @@
+# One library per concern; dependencies run one way:
+#   core <- io <- report
+#   core <- response, core <- materials
+#   materials <- identify ; response + materials + io <- simulate
+irme_module(core DEPS nlohmann_json::nlohmann_json fmt::fmt)
+irme_module(io DEPS irme::core)
+irme_module(report DEPS irme::core irme::io)
+irme_module(response DEPS irme::core Eigen3::Eigen)
+irme_module(materials DEPS irme::core irme::io)
+irme_module(identify DEPS irme::materials irme::io irme::report Ceres::ceres Eigen3::Eigen)
+irme_module(simulate DEPS irme::response irme::materials irme::io irme::report irme::identify)
+
+add_library(irme_all INTERFACE)
+target_link_libraries(irme_all INTERFACE irme::core irme::io irme::report irme::response
+                      irme::materials irme::identify irme::simulate)
+add_library(irme::irme ALIAS irme_all)

@@ -1,0 +1,121 @@
+#include "irme/io/json_input.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "irme/core/error.hpp"
+
+namespace irme::io {
+
+json read_json_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), "cannot open file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    // Convert the byte offset into line:column.
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i < e.byte && i < text.size(); ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        col = 1;
+      } else {
+        ++col;
+      }
+    }
+    std::string msg = e.what();
+    if (auto p = msg.find("parse error"); p != std::string::npos) msg = msg.substr(p);
+    throw InputError(path.string() + ":" + std::to_string(line) + ":" + std::to_string(col),
+                     "malformed JSON (" + msg + ")");
+  }
+}
+
+std::string child_pointer(const std::string& parent, std::string_view key) {
+  std::string escaped;
+  for (char c : key) {
+    if (c == '~') escaped += "~0";
+    else if (c == '/') escaped += "~1";
+    else escaped += c;
+  }
+  return parent + "/" + escaped;
+}
+
+std::string child_pointer(const std::string& parent, std::size_t index) {
+  return parent + "/" + std::to_string(index);
+}
+
+void require_object(const json& value, const std::string& where) {
+  if (!value.is_object()) {
+    throw InputError(where.empty() ? "/" : where, "expected a JSON object, got " + value.dump());
+  }
+}
+
+void check_keys(const json& object, std::initializer_list<std::string_view> allowed,
+                const std::string& where) {
+  require_object(object, where);
+  for (const auto& [key, value] : object.items()) {
+    bool ok = false;
+    for (auto a : allowed) ok = ok || key == a;
+    if (!ok) {
+      std::string list;
+      for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      throw InputError(child_pointer(where, key), "unknown key '" + key + "'; expected one of: " + list);
+    }
+  }
+}
+
+double quantity_value(const json& value, const Dimension& dim, const std::string& where) {
+  if (value.is_number()) {
+    const double v = value.get<double>();
+    if (!std::isfinite(v)) throw InputError(where, "value is not finite");
+    return v;
+  }
+  if (value.is_string()) return parse_quantity(value.get<std::string>(), dim, where);
+  throw InputError(where, "expected a number (SI, " + si_unit_name(dim) +
+                              ") or a string with a unit, got " + value.dump());
+}
+
+std::optional<double> optional_quantity(const json& object, std::string_view key,
+                                        const Dimension& dim, const std::string& where) {
+  auto it = object.find(key);
+  if (it == object.end() || it->is_null()) return std::nullopt;
+  return quantity_value(*it, dim, child_pointer(where, key));
+}
+
+double quantity(const json& object, std::string_view key, const Dimension& dim,
+                const std::string& where) {
+  auto v = optional_quantity(object, key, dim, where);
+  if (!v) throw InputError(child_pointer(where, key), "missing required field");
+  return *v;
+}
+
+std::optional<double> optional_number(const json& object, std::string_view key,
+                                      const std::string& where) {
+  auto it = object.find(key);
+  if (it == object.end() || it->is_null()) return std::nullopt;
+  const std::string field = child_pointer(where, key);
+  if (!it->is_number()) throw InputError(field, "expected a number, got " + it->dump());
+  const double v = it->get<double>();
+  if (!std::isfinite(v)) throw InputError(field, "value is not finite");
+  return v;
+}
+
+double number(const json& object, std::string_view key, const std::string& where) {
+  auto v = optional_number(object, key, where);
+  if (!v) throw InputError(child_pointer(where, key), "missing required field");
+  return *v;
+}
+
+std::string string_field(const json& object, std::string_view key, const std::string& where) {
+  auto it = object.find(key);
+  const std::string field = child_pointer(where, key);
+  if (it == object.end()) throw InputError(field, "missing required field");
+  if (!it->is_string()) throw InputError(field, "expected a string, got " + it->dump());
+  return it->get<std::string>();
+}
+
+}  // namespace irme::io

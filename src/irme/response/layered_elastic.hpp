@@ -1,0 +1,134 @@
+// irme/response/layered_elastic.hpp — multilayer linear elastic response (Burmister).
+//
+// Axisymmetric layered half-space under uniform vertical circular loads, solved by Hankel
+// transform; responses of several loads superposed in Cartesian coordinates. Interfaces are
+// bonded, frictionless, or a Goodman linear shear spring τ_rz = k·(u_r,lower − u_r,upper).
+//
+// Units: SI throughout (m, Pa, N, Pa/m). Signs: tension positive, z positive downward from the
+// surface, vertical displacement positive downward; strains are tensor components (shear = γ/2);
+// principal values ascending. See docs/response.md for the method and its accuracy.
+//
+// Example:
+//   using namespace irme::response;
+//   Structure s;
+//   s.layers = {{0.15, 3e9, 0.35}, {0.30, 2e8, 0.35}, {kHalfSpace, 5e7, 0.45}};
+//   std::vector<CircularLoad> loads = {CircularLoad::from_force_pressure(0, 0, 40e3, 690e3)};
+//   std::vector<EvaluationPoint> pts = {{0, 0, 0.15, 1}};     // bottom of layer 1
+//   auto r = solve(s, loads, pts);
+//   double eps_t = r[0].principal_strain[2];                   // max principal strain
+#pragma once
+
+#include <array>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace irme::response {
+
+inline constexpr double kHalfSpace = std::numeric_limits<double>::infinity();
+
+enum class InterfaceType { bonded, frictionless, shear_spring };
+
+// The interface below a finite layer.
+struct Interface {
+  InterfaceType type = InterfaceType::bonded;
+  double spring_stiffness_Pa_per_m = 0.0;  // k >= 0, used when type == shear_spring
+
+  static Interface bonded() { return {}; }
+  static Interface frictionless() { return {InterfaceType::frictionless, 0.0}; }
+  static Interface shear_spring(double k_Pa_per_m) { return {InterfaceType::shear_spring, k_Pa_per_m}; }
+};
+
+struct Layer {
+  double thickness_m = kHalfSpace;  // > 0; ignored (may be kHalfSpace) for the last layer
+  double modulus_Pa = 0.0;          // E > 0
+  double poisson = 0.35;            // 0 < ν <= 0.5
+  Interface interface_below{};      // ignored for the last layer
+};
+
+// Layers from the top; the last one is the half-space.
+struct Structure {
+  std::vector<Layer> layers;
+  // Throws irme::InputError naming "/layers/<i>/<field>" and the value for: no layers,
+  // thickness <= 0 or non-finite, E <= 0, ν outside (0, 0.5], k < 0.
+  void validate() const;
+  double depth_of_interface_m(std::size_t i) const;  // depth of the bottom of layer i (0-based)
+};
+
+// A uniform vertical pressure on a circle centred at (x, y) on the surface (pressure > 0 is
+// compression, i.e. pushes down).
+struct CircularLoad {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double pressure_Pa = 0.0;
+  double radius_m = 0.0;
+
+  static CircularLoad from_force_pressure(double x_m, double y_m, double force_N, double pressure_Pa);
+  static CircularLoad from_force_radius(double x_m, double y_m, double force_N, double radius_m);
+  double force_N() const;
+};
+
+struct EvaluationPoint {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double z_m = 0.0;  // >= 0, depth below the surface
+  // 1-based layer whose material is used for a point on an interface (within 1e-9 m);
+  // 0 = the upper layer. A point not on an interface must lie in the layer it names (or 0).
+  int layer = 0;
+};
+
+struct SymmetricTensor {
+  double xx = 0, yy = 0, zz = 0, xy = 0, xz = 0, yz = 0;
+};
+
+struct PointResponse {
+  std::array<double, 3> displacement_m{};      // x, y, z (z positive down)
+  SymmetricTensor stress_Pa;                   // tension positive
+  SymmetricTensor strain;                      // tensor components, m/m
+  std::array<double, 3> principal_stress_Pa{}; // ascending
+  std::array<double, 3> principal_strain{};    // ascending
+  int layer = 0;                               // 1-based layer whose material was used
+};
+
+struct SolverOptions {
+  // Target relative accuracy of the wavenumber integrals. Default meets the brief's 1e-6 (bonded,
+  // below surface) / 1e-5 (surface, frictionless, springs) against the converged references.
+  double relative_tolerance = 1e-8;
+};
+
+// One-shot solve: validates the input (throws irme::InputError) and returns one response per
+// point, in order. Thread-safe (no shared state). Results do not depend on which other points
+// are requested, nor on the unit system (the method is dimensionless).
+std::vector<PointResponse> solve(const Structure& structure, const std::vector<CircularLoad>& loads,
+                                 const std::vector<EvaluationPoint>& points,
+                                 const SolverOptions& options = {});
+
+// Cached geometry for the incremental-recursive loop: the layer thicknesses, the loads and the
+// points are fixed at construction; moduli, Poisson's ratios and interface conditions may change
+// at every call to solve(). Everything that depends on geometry only (wavenumber grid, Bessel
+// values, quadrature weights) is computed once. Not thread-safe for concurrent solve() calls on
+// one object (scratch buffers are reused); use one object per thread.
+class ResponseModel {
+ public:
+  // `structure` gives the thicknesses (and initial properties, used to lay out the wavenumber
+  // grid). Throws irme::InputError as solve() does.
+  ResponseModel(const Structure& structure, std::vector<CircularLoad> loads,
+                std::vector<EvaluationPoint> points, const SolverOptions& options = {});
+  ~ResponseModel();
+  ResponseModel(ResponseModel&&) noexcept;
+  ResponseModel& operator=(ResponseModel&&) noexcept;
+
+  // `structure` must have the same number of layers and the same thicknesses as at construction
+  // (throws irme::InputError otherwise); its moduli, ν and interfaces are used.
+  std::vector<PointResponse> solve(const Structure& structure) const;
+
+  const std::vector<CircularLoad>& loads() const;
+  const std::vector<EvaluationPoint>& points() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace irme::response
