@@ -11,12 +11,13 @@
 //   irme::report::Plot p;
 //   p.title = "Master curve"; p.x_label = "reduced time (s)"; p.y_label = "modulus (MPa)";
 //   p.log_x = p.log_y = true;
-//   p.series.push_back({"fit", xs, ys, irme::report::SeriesStyle::line});
+//   p.series.emplace_back("fit", xs, ys, irme::report::SeriesStyle::line);
 //   irme::io::write_file_atomically("mc.svg", irme::report::render_svg(p));
 #pragma once
 
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace irme::report {
@@ -24,6 +25,11 @@ namespace irme::report {
 enum class SeriesStyle { line, markers, line_and_markers, dashed_line };
 
 struct Series {
+  Series() = default;
+  Series(std::string label_, std::vector<double> x_, std::vector<double> y_,
+         SeriesStyle style_ = SeriesStyle::line, int color_index_ = -1)
+      : label(std::move(label_)), x(std::move(x_)), y(std::move(y_)), style(style_), color_index(color_index_) {}
+
   std::string label;          // legend text; empty = not in the legend
   std::vector<double> x;      // same length as y
   std::vector<double> y;
