@@ -38,11 +38,16 @@ std::string tick_label(double v) {
   char buf[32];
   const double a = std::fabs(v);
   if (a >= 1e5 || a < 1e-3) {
-    std::snprintf(buf, sizeof buf, "%.0e", v);
+    std::snprintf(buf, sizeof buf, "%.2e", v);
     // "1e+05" -> "1e5", "2e-04" -> "2e-4"
     std::string s = buf;
     auto e = s.find('e');
     std::string mant = s.substr(0, e), ex = s.substr(e + 1);
+    while (mant.find('.') != std::string::npos && (mant.back() == '0' || mant.back() == '.')) {
+      const bool dot = mant.back() == '.';
+      mant.pop_back();
+      if (dot) break;
+    }
     bool neg = ex[0] == '-';
     ex = ex.substr(1);
     while (ex.size() > 1 && ex[0] == '0') ex.erase(0, 1);
