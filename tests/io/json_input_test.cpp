@@ -1,0 +1,73 @@
+// Strict JSON input: unit conversion, unknown keys and malformed files name the field or location.
+#include "irme/io/json_input.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "irme/core/error.hpp"
+#include "irme/io/atomic_file.hpp"
+
+namespace irme::io {
+namespace {
+
+std::string message_of(auto&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no exception)";
+}
+
+TEST(JsonInput, QuantitiesAcceptNumbersAndUnitStrings) {
+  auto j = json::parse(R"({"t": "63 mm", "E": 6e9, "k": "1 MPa/mm"})");
+  EXPECT_DOUBLE_EQ(quantity(j, "t", Dimension::length_m, "/layers/0"), 0.063);
+  EXPECT_DOUBLE_EQ(quantity(j, "E", Dimension::stress_Pa, "/layers/0"), 6e9);
+  EXPECT_DOUBLE_EQ(quantity(j, "k", Dimension::spring_Pa_per_m, ""), 1e9);
+  EXPECT_FALSE(optional_quantity(j, "nu", Dimension::dimensionless, "").has_value());
+  EXPECT_EQ(message_of([&] { quantity(j, "h", Dimension::length_m, "/layers/0"); }),
+            "/layers/0/h: missing required field");
+  EXPECT_EQ(message_of([&] { quantity(j, "t", Dimension::stress_Pa, "/layers/0"); }),
+            "/layers/0/t: unit 'mm' in \"63 mm\" is not a unit of Pa");
+}
+
+TEST(JsonInput, UnknownKeysAreErrorsNamingThePointer) {
+  auto j = json::parse(R"({"modulus": 1, "poison": 0.3})");
+  EXPECT_EQ(message_of([&] { check_keys(j, {"modulus", "poisson"}, "/layers/3"); }),
+            "/layers/3/poison: unknown key 'poison'; expected one of: modulus, poisson");
+}
+
+TEST(JsonInput, MalformedFileReportsLineAndColumn) {
+  const auto dir = std::filesystem::temp_directory_path() / "irme_json_input_test";
+  write_file_atomically(dir / "bad.json", "{\n  \"a\": 1,\n  \"b\": ]\n}\n");
+  const std::string m = message_of([&] { read_json_file(dir / "bad.json"); });
+  EXPECT_NE(m.find("bad.json:3:"), std::string::npos) << m;
+  EXPECT_NE(m.find("malformed JSON"), std::string::npos) << m;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(AtomicFile, ReplacesContentAndRefusesToOverwriteInputs) {
+  const auto dir = std::filesystem::temp_directory_path() / "irme_atomic_test";
+  std::filesystem::remove_all(dir);
+  write_file_atomically(dir / "sub" / "a.txt", "one");
+  write_file_atomically(dir / "sub" / "a.txt", "two");
+  std::ifstream in(dir / "sub" / "a.txt");
+  std::string s;
+  std::getline(in, s);
+  EXPECT_EQ(s, "two");
+  // No temporary left behind.
+  int files = 0;
+  for ([[maybe_unused]] auto& e : std::filesystem::directory_iterator(dir / "sub")) ++files;
+  EXPECT_EQ(files, 1);
+  EXPECT_THROW(ensure_not_input(dir / "sub" / "a.txt", {dir / "sub" / ".." / "sub" / "a.txt"}), InputError);
+  EXPECT_NO_THROW(ensure_not_input(dir / "sub" / "b.txt", {dir / "sub" / "a.txt"}));
+  write_files_atomically(dir, {{"x/1.csv", "1"}, {"2.csv", "2"}});
+  EXPECT_TRUE(std::filesystem::exists(dir / "x" / "1.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "2.csv"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace irme::io
