@@ -2,5 +2,6 @@
 # Configures and builds irme (Release) into build/. Extra arguments go to cmake's configure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+generator=(); command -v ninja >/dev/null && [ ! -f build/Makefile ] && generator=(-G Ninja)
+cmake -S . -B build "${generator[@]}" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
 cmake --build build -j"$(nproc)"
