@@ -24,7 +24,22 @@ struct FatigueModel {
   double delta = 0.0;
   double strain_ref_microstrain = 200.0;
   double E_ref_MPa = 3000.0;
+
+  friend bool operator==(const FatigueModel&, const FatigueModel&) = default;
 };
+
+// The fitted constants of a FatigueModel on a scalar type T (double or a Ceres Jet), for
+// identification; the reference strain and modulus stay plain numbers.
+template <class T>
+struct FatigueParameters {
+  T A, alpha0, alpha1, beta, gamma, delta;
+  double strain_ref_microstrain = 200.0;
+  double E_ref_MPa = 3000.0;
+};
+
+inline FatigueParameters<double> fatigue_parameters(const FatigueModel& m) {
+  return {m.A, m.alpha0, m.alpha1, m.beta, m.gamma, m.delta, m.strain_ref_microstrain, m.E_ref_MPa};
+}
 
 // Damage exponent a = exp(α0 + α1·T).
 template <class T>

@@ -28,6 +28,21 @@ inline double loading_time_s(double frequency_Hz, LoadingTimeConvention c) {
              : 1.0 / frequency_Hz;
 }
 
+// Pavement rule (CalME documentation, shared decisions): an asphalt layer's temperature and
+// loading time are taken one third of its thickness below its top, z = z_top + h/3 (m) ...
+inline double layer_evaluation_depth_m(double layer_top_depth_m, double layer_thickness_m) {
+  return layer_top_depth_m + layer_thickness_m / 3.0;
+}
+// ... and the loading time under a moving wheel is lt = (0.2 m + z)/v (s), v in m/s.
+inline double pavement_loading_time_s(double depth_m, double speed_m_per_s) {
+  return (0.2 + depth_m) / speed_m_per_s;
+}
+
+// A–VTS intercept for T in kelvin from one for T in Rankine: A_K = A_R + VTS·log10(9/5).
+inline double A_kelvin_from_rankine(double A_rankine, double VTS) {
+  return A_rankine + VTS * std::log10(9.0 / 5.0);
+}
+
 // log10 η (cP) at temperature T_C (°C), with A, VTS for T in kelvin.
 template <class T>
 T log10_viscosity_cP(const T& A, const T& VTS, double temperature_C) {
@@ -64,6 +79,8 @@ struct MasterCurve {
   double reference_temperature_C = 20.0;
   LoadingTimeConvention loading_time = LoadingTimeConvention::inverse_angular_frequency;
 
+  friend bool operator==(const MasterCurve&, const MasterCurve&) = default;
+
   double log10_reduced_time(double temperature_C, double loading_time_s) const {
     return materials::log10_reduced_time(std::log10(loading_time_s), aT, A, VTS, temperature_C,
                                          reference_temperature_C);
@@ -72,6 +89,19 @@ struct MasterCurve {
   double modulus_MPa(double temperature_C, double loading_time_s, double damage = 0.0) const {
     return std::pow(10.0, materials::log10_modulus_MPa(delta, alpha, beta, gamma,
                                                        log10_reduced_time(temperature_C, loading_time_s), damage));
+  }
+  // log10 of the intact modulus (MPa) and the damage sensitivity at one condition: at fixed
+  // temperature and loading time, log10 E(ω) = log10 Ei − span·ω with span = α/(1+exp(β+γ·log10 tr)).
+  double log10_intact_modulus_MPa(double temperature_C, double loading_time_s) const {
+    return materials::log10_modulus_MPa(delta, alpha, beta, gamma,
+                                        log10_reduced_time(temperature_C, loading_time_s), 0.0);
+  }
+  double damage_span(double temperature_C, double loading_time_s) const {
+    return log10_intact_modulus_MPa(temperature_C, loading_time_s) - delta;
+  }
+  // Loading time (s) of a laboratory frequency (Hz) in this curve's convention.
+  double loading_time_at_frequency_s(double frequency_Hz) const {
+    return materials::loading_time_s(frequency_Hz, loading_time);
   }
   // Modulus (MPa) at a laboratory frequency (Hz), with this curve's loading-time convention.
   double modulus_at_frequency_MPa(double temperature_C, double frequency_Hz, double damage = 0.0) const {

@@ -1,0 +1,132 @@
+#include "irme/materials/time_hardening.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+namespace irme::materials {
+
+double damage_after_block(const FatigueModel& fatigue, double damage, double delta_MN,
+                          double strain_microstrain, double E_MPa, double Ei_MPa,
+                          double temperature_C, double shift_factor, double max_damage) {
+  if (!(strain_microstrain > 0.0) || !(delta_MN > 0.0)) return std::min(damage, max_damage);
+  const double MNp = allowable_MN(fatigue, strain_microstrain, E_MPa, Ei_MPa);
+  const double a = damage_exponent(fatigue, temperature_C);
+  return std::min(damage_after_block(damage, delta_MN, MNp, a, shift_factor), max_damage);
+}
+
+BeamCondition beam_condition(const MasterCurve& master_curve, const BeamTest& beam) {
+  BeamCondition c;
+  c.loading_time_s = master_curve.loading_time_at_frequency_s(beam.frequency_Hz);
+  const double log10_Ei = master_curve.log10_intact_modulus_MPa(beam.temperature_C, c.loading_time_s);
+  c.intact_modulus_MPa = std::pow(10.0, log10_Ei);
+  c.span = log10_Ei - master_curve.delta;
+  return c;
+}
+
+namespace detail {
+
+double solve_damage(const BeamLaw<double>& law, double MN, double guess) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (!(MN > 0.0)) return 0.0;
+  if (law.c < 0.0) {
+    // MN(ω) is bounded: MN(∞) = φ·MNp0·Γ(b+1)/|c|^b; more loads than that destroy the beam.
+    const double sup = law.phi_MNp0 * std::tgamma(law.b + 1.0) / std::pow(-law.c, law.b);
+    if (MN >= sup) return inf;
+  }
+  // g(ℓ) = log MN(e^ℓ) − log MN is increasing, almost linear (slope b at small ω):
+  // g'(ℓ) = ω·MN'(ω)/MN(ω) = b·e^(cω)/M(b, b+1, cω).
+  const double target = std::log(MN);
+  const double log_phi_MNp0 = std::log(law.phi_MNp0);
+  double l = guess > 0.0 ? std::log(guess) : law.a * (target - log_phi_MNp0);
+  double lo = -inf, hi = inf;
+  for (int it = 0; it < 200; ++it) {
+    const double w = std::exp(l);
+    const double S = kummer_b_b1(law.b, law.c * w);
+    const double g = log_phi_MNp0 + law.b * l + std::log(S) - target;
+    if (g == 0.0) return w;
+    if (g < 0.0) lo = std::max(lo, l);
+    else hi = std::min(hi, l);
+    const double dg = law.b * std::exp(law.c * w) / S;
+    double next = l - g / dg;
+    if (!(next > lo && next < hi)) {
+      if (std::isfinite(lo) && std::isfinite(hi)) next = 0.5 * (lo + hi);
+      else next = g < 0.0 ? l + 2.0 : l - 2.0;
+    }
+    if (std::abs(next - l) <= 1e-14 * std::max(1.0, std::abs(l))) return std::exp(next);
+    l = next;
+  }
+  return std::exp(l);
+}
+
+}  // namespace detail
+
+namespace {
+
+BeamPoint make_point(const BeamCondition& cond, double cycles, double damage) {
+  BeamPoint p;
+  p.cycles = cycles;
+  p.damage = damage;
+  p.stiffness_ratio = std::pow(10.0, -cond.span * damage);
+  p.stiffness_MPa = cond.intact_modulus_MPa * p.stiffness_ratio;
+  return p;
+}
+
+}  // namespace
+
+std::vector<BeamPoint> beam_response(const MasterCurve& master_curve, const FatigueModel& fatigue,
+                                     const BeamTest& beam, std::span<const double> cycles) {
+  const BeamCondition cond = beam_condition(master_curve, beam);
+  std::vector<double> damage(cycles.size());
+  beam_damages_at_cycles(cond, fatigue_parameters(fatigue), beam, cycles, std::span<double>(damage));
+  std::vector<BeamPoint> out;
+  out.reserve(cycles.size());
+  for (std::size_t i = 0; i < cycles.size(); ++i) out.push_back(make_point(cond, cycles[i], damage[i]));
+  return out;
+}
+
+double cycles_to_stiffness_ratio(const MasterCurve& master_curve, const FatigueModel& fatigue,
+                                 const BeamTest& beam, double ratio) {
+  if (!(ratio > 0.0 && ratio < 1.0)) {
+    throw std::invalid_argument("stiffness ratio must be in (0, 1), got " + std::to_string(ratio));
+  }
+  const BeamCondition cond = beam_condition(master_curve, beam);
+  const double damage = -std::log10(ratio) / cond.span;
+  return 1e6 * beam_MN_at_damage(cond, fatigue_parameters(fatigue), beam, damage);
+}
+
+std::vector<BeamPoint> beam_response_stepped(const MasterCurve& master_curve, const FatigueModel& fatigue,
+                                             const BeamTest& beam, std::span<const double> cycles,
+                                             double blocks_per_decade) {
+  const BeamCondition cond = beam_condition(master_curve, beam);
+  const double a = damage_exponent(fatigue, beam.temperature_C);
+  std::vector<std::size_t> order(cycles.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return cycles[i] < cycles[j]; });
+  std::vector<BeamPoint> out(cycles.size());
+
+  double n = 0.0, damage = 0.0;
+  auto advance_to = [&](double target) {
+    if (target <= n) return;
+    const double E = cond.intact_modulus_MPa * std::pow(10.0, -cond.span * damage);
+    const double MNp = allowable_MN(fatigue, beam.strain_microstrain, E, cond.intact_modulus_MPa);
+    damage = damage_after_block(damage, (target - n) * 1e-6, MNp, a, beam.shift_factor);
+    n = target;
+  };
+  long j = 0;
+  for (std::size_t k : order) {
+    const double target = cycles[k];
+    // Grid boundaries 10^(j/blocks_per_decade) below the requested count, then the count itself.
+    for (;;) {
+      const double boundary = std::pow(10.0, double(j) / blocks_per_decade);
+      if (boundary >= target) break;
+      advance_to(boundary);
+      ++j;
+    }
+    advance_to(target);
+    out[k] = make_point(cond, target, damage);
+  }
+  return out;
+}
+
+}  // namespace irme::materials
