@@ -1,0 +1,130 @@
+#include "irme/identify/least_squares.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <ceres/ceres.h>
+#include <fmt/core.h>
+
+namespace irme::identify {
+namespace {
+
+struct StartOutcome {
+  std::vector<double> x;
+  double cost = std::numeric_limits<double>::infinity();
+  bool converged = false;
+  ceres::Solver::Summary summary;
+};
+
+void set_bounds(ceres::Problem& pb, double* x, const LeastSquaresProblem& p) {
+  for (std::size_t i = 0; i < p.names.size(); ++i) {
+    pb.SetParameterLowerBound(x, static_cast<int>(i), p.lower[i]);
+    pb.SetParameterUpperBound(x, static_cast<int>(i), p.upper[i]);
+  }
+}
+
+bool is_log(const LeastSquaresProblem& p, std::size_t i) {
+  return i < p.log_parameter.size() && p.log_parameter[i];
+}
+
+}  // namespace
+
+LeastSquaresResult solve_multistart(const LeastSquaresProblem& p, const std::vector<std::vector<double>>& starts) {
+  const std::size_t np = p.names.size();
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.minimizer_type = ceres::TRUST_REGION;
+  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  options.max_num_iterations = p.max_iterations;
+  options.function_tolerance = p.function_tolerance;
+  options.gradient_tolerance = p.gradient_tolerance;
+  options.parameter_tolerance = p.parameter_tolerance;
+  options.logging_type = ceres::SILENT;
+  options.minimizer_progress_to_stdout = false;
+  options.num_threads = 1;
+
+  LeastSquaresResult result;
+  StartOutcome best;
+  for (const auto& start : starts) {
+    StartOutcome o;
+    o.x = start;
+    for (std::size_t i = 0; i < np; ++i) o.x[i] = std::clamp(o.x[i], p.lower[i], p.upper[i]);
+    ceres::Problem pb;
+    p.add_residuals(pb, o.x.data());
+    set_bounds(pb, o.x.data(), p);
+    ceres::Solve(options, &pb, &o.summary);
+    ++result.starts;
+    o.converged = o.summary.termination_type == ceres::CONVERGENCE && std::isfinite(o.summary.final_cost);
+    for (double v : o.x) o.converged = o.converged && std::isfinite(v);
+    o.cost = std::isfinite(o.summary.final_cost) ? o.summary.final_cost : std::numeric_limits<double>::infinity();
+    if (o.converged) ++result.starts_converged;
+    const bool better = (o.converged && !best.converged) || (o.converged == best.converged && o.cost < best.cost);
+    if (better || best.x.empty()) best = std::move(o);
+  }
+
+  result.usable = best.converged;
+  result.termination = ceres::TerminationTypeToString(best.summary.termination_type);
+  result.message = best.summary.message;
+  if (!best.converged) {
+    result.message = fmt::format("no start converged ({} tried; best: {}: {})", result.starts, result.termination,
+                                 best.summary.message);
+  }
+  result.iterations = static_cast<int>(best.summary.iterations.size());
+  result.internal = best.x;
+
+  // Residuals and covariance at the best optimum.
+  ceres::Problem pb;
+  std::vector<double> x = best.x;
+  p.add_residuals(pb, x.data());
+  double cost = 0;
+  pb.Evaluate(ceres::Problem::EvaluateOptions(), &cost, &result.residuals, nullptr, nullptr);
+  FitStatistics& st = result.statistics;
+  st.n = result.residuals.size();
+  st.p = np;
+  st.ssr = 0;
+  for (double r : result.residuals) st.ssr += r * r;
+  st.rmse = st.n ? std::sqrt(st.ssr / static_cast<double>(st.n)) : std::numeric_limits<double>::quiet_NaN();
+  const double dof = static_cast<double>(st.n) - static_cast<double>(np);
+  const double s2 = dof > 0 ? st.ssr / dof : std::numeric_limits<double>::quiet_NaN();
+  st.residual_standard_error = std::sqrt(s2);
+
+  std::vector<double> cov_internal(np * np, std::numeric_limits<double>::quiet_NaN());
+  {
+    ceres::Covariance::Options co;
+    co.algorithm_type = ceres::DENSE_SVD;
+    co.num_threads = 1;
+    ceres::Covariance covariance(co);
+    std::vector<std::pair<const double*, const double*>> blocks = {{x.data(), x.data()}};
+    st.covariance_available = std::isfinite(s2) && covariance.Compute(blocks, &pb) &&
+                              covariance.GetCovarianceBlock(x.data(), x.data(), cov_internal.data());
+  }
+
+  result.parameters.resize(np);
+  std::vector<double> jac(np, 1.0);  // d reported / d internal
+  for (std::size_t i = 0; i < np; ++i) {
+    result.parameters[i] = is_log(p, i) ? std::exp(x[i]) : x[i];
+    if (is_log(p, i)) jac[i] = result.parameters[i];
+  }
+  if (st.covariance_available) {
+    st.covariance.assign(np, std::vector<double>(np));
+    for (std::size_t i = 0; i < np; ++i) {
+      for (std::size_t j = 0; j < np; ++j) st.covariance[i][j] = s2 * cov_internal[i * np + j] * jac[i] * jac[j];
+    }
+  }
+  for (std::size_t i = 0; i < np; ++i) {
+    ParameterEstimate e;
+    e.name = p.names[i];
+    e.value = result.parameters[i];
+    e.lower_bound = is_log(p, i) ? std::exp(p.lower[i]) : p.lower[i];
+    e.upper_bound = is_log(p, i) ? std::exp(p.upper[i]) : p.upper[i];
+    const double tol = 1e-6 * (p.upper[i] - p.lower[i]);
+    e.at_bound = x[i] - p.lower[i] <= tol || p.upper[i] - x[i] <= tol;
+    e.standard_error = st.covariance_available ? std::sqrt(std::max(st.covariance[i][i], 0.0))
+                                               : std::numeric_limits<double>::quiet_NaN();
+    st.parameters.push_back(e);
+  }
+  return result;
+}
+
+}  // namespace irme::identify

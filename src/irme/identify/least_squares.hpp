@@ -1,0 +1,52 @@
+// irme/identify/least_squares.hpp — internal: bounded multi-start least squares on Ceres.
+//
+// Shared by the master-curve and fatigue fits. A problem is a parameter vector with box bounds
+// and a callback that adds the residual blocks (all on the one parameter block) to a
+// ceres::Problem. solve_multistart() runs Levenberg–Marquardt from each start, keeps the start
+// with the lowest cost among the converged ones (any start if none converged), and computes at
+// that optimum the residuals, SSR, RMSE, s = sqrt(SSR/(n − p)) and the covariance s²·(JᵀJ)⁻¹
+// (ceres::Covariance, dense SVD). Parameters marked `log_parameter` are fitted as their
+// natural logarithm and reported (value, bounds, covariance by the delta method) as exp().
+// Ceres itself stays in the .cpp files.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "irme/identify/fit_statistics.hpp"
+
+namespace ceres {
+class Problem;
+}
+
+namespace irme::identify {
+
+struct LeastSquaresProblem {
+  std::vector<std::string> names;
+  std::vector<double> lower;   // bounds in the fitted (internal) parameterisation
+  std::vector<double> upper;
+  std::vector<bool> log_parameter;  // empty = none
+  std::function<void(ceres::Problem&, double* parameters)> add_residuals;
+  int max_iterations = 200;
+  double function_tolerance = 1e-12;
+  double gradient_tolerance = 1e-12;
+  double parameter_tolerance = 1e-10;
+};
+
+struct LeastSquaresResult {
+  bool usable = false;
+  std::string termination;
+  std::string message;
+  int iterations = 0;
+  int starts = 0;
+  int starts_converged = 0;
+  std::vector<double> parameters;  // reported parameterisation (exp() applied to log ones)
+  std::vector<double> internal;    // fitted parameterisation
+  std::vector<double> residuals;
+  FitStatistics statistics;        // r2 left at 0: the caller knows what the measured values are
+};
+
+LeastSquaresResult solve_multistart(const LeastSquaresProblem& problem, const std::vector<std::vector<double>>& starts);
+
+}  // namespace irme::identify
