@@ -1,0 +1,155 @@
+// irme/simulate/project.hpp — the HVS / test-track project file (docs/project-file.md).
+//
+// A project describes one pavement section and one accelerated test: the layers (asphalt lifts
+// with their master curve and fatigue model, unbound layers with the confinement / load-level
+// model of the seed paper's Eqs 7–8), the interfaces (bonded, frictionless, a shear spring, or a
+// slip table of cumulative ESAL → k), the traffic log, the temperatures, the field shift factor
+// φ and the multi-depth deflectometer (MDD) measurements to compute.
+//
+// The file is strict JSON: an unknown key, a missing required field or a bad value throws
+// irme::InputError naming the JSON pointer ("/layers/2/thickness") and the value. Quantities
+// may carry units ("63 mm", "40 kN", "1 MPa/mm"); they are stored here in SI (m, N, Pa, Pa/m,
+// m/s). Relative file names are resolved against the project file's folder.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "irme/materials/fatigue.hpp"
+#include "irme/materials/master_curve.hpp"
+
+namespace irme::simulate {
+
+using json = nlohmann::json;
+
+// Default normalising bending stiffness of Eq 7, N·mm (decisions.md: 3500³, not 3500).
+inline constexpr double kDefaultSrefNmm = 3500.0 * 3500.0 * 3500.0;
+
+// Asphalt material: the damaged master curve (Eqs 1–4) and the fatigue law (Eqs 4–6).
+struct AsphaltProperties {
+  materials::MasterCurve master_curve;
+  materials::FatigueModel fatigue;
+  std::string source;  // file it was read from, or "inline"
+};
+
+// Unbound layer modulus, Eqs 7–8 and the load-level term:
+//   E = E0 · max(f_min, 1 − (1 − S/S_ref)·SF) · (P/P_ref)^n
+struct UnboundProperties {
+  double E0_Pa = 0.0;             // > 0
+  double stiffness_factor = 0.0;  // SF >= 0 (0 = no confinement effect)
+  double S_ref_Nmm = kDefaultSrefNmm;
+  double load_exponent = 0.0;     // n (> 0 granular, < 0 cohesive)
+  double P_ref_N = 40e3;
+  double min_factor = 0.1;        // lower bound of the confinement factor (keeps E > 0)
+};
+
+enum class InterfaceKind { bonded, frictionless, spring, slip_table };
+
+// The interface below a layer. For a slip table, log10 k is linear in cumulative ESAL between
+// points and constant beyond the ends.
+struct InterfaceSpec {
+  InterfaceKind kind = InterfaceKind::bonded;
+  double k_Pa_per_m = 0.0;                          // spring
+  std::vector<std::pair<double, double>> table;     // slip table: (ESAL, k Pa/m), ESAL ascending
+};
+
+enum class LayerKind { asphalt, unbound };
+
+struct LayerSpec {
+  std::string name;
+  LayerKind kind = LayerKind::unbound;
+  double thickness_m = 0.0;  // +inf for the last layer (half-space)
+  double poisson = 0.35;
+  AsphaltProperties asphalt;      // kind == asphalt
+  UnboundProperties unbound;      // kind == unbound
+  InterfaceSpec interface_below;  // not used for the last layer
+};
+
+// One hour of the test log.
+struct TrafficHour {
+  std::int64_t repetitions = 0;  // >= 0 passes of the dual wheel in this hour
+  double wheel_load_N = 0.0;     // dual-wheel load (both tyres together)
+};
+
+struct WanderPosition {
+  double offset_m = 0.0;  // lateral shift of the dual wheels
+  double share = 0.0;     // fraction of the repetitions (shares sum to 1)
+};
+
+struct Traffic {
+  std::vector<TrafficHour> hours;        // hour h = index h, starting at 0
+  double dual_spacing_m = 0.305;         // centre-to-centre distance of the two tyres
+  double tyre_pressure_Pa = 690e3;       // contact pressure, gives the circle radius
+  double speed_m_per_s = 7.6 / 3.6;      // trafficking speed
+  std::vector<WanderPosition> wander;    // default five positions over ±50 mm, equal shares
+};
+
+// Temperatures in the pavement as a function of depth z (m) and time t (hours from the start).
+struct TemperatureSpec {
+  enum class Kind { constant, daily_cycle, table } kind = Kind::constant;
+  double constant_C = 20.0;
+  // daily cycle: T = mean + amplitude·exp(−z/d)·cos(2π(t − peak_hour)/24 − z/d)
+  double mean_C = 20.0;
+  double amplitude_C = 0.0;
+  double peak_hour = 15.0;
+  double damping_depth_m = 0.15;
+  // table: rows (hour, depth_m, temperature_C); hours ascending, same depth set per hour not
+  // required (each hour is interpolated in depth on its own depths).
+  std::vector<double> table_hours;                          // distinct hours, ascending
+  std::vector<std::vector<std::pair<double, double>>> table_profiles;  // per hour: (depth, T) ascending
+  std::string table_source;
+};
+
+struct Measurements {
+  std::vector<double> depths_m;               // MDD module depths (surface = 0)
+  double x_m = 0.0;                           // position; default centreline between the duals
+  double y_m = 0.0;
+  double anchor_depth_m = 3.0;
+  std::vector<double> loads_N{40e3};          // measurement wheel loads
+  double speed_m_per_s = 1.8 / 3.6;           // measurement speed
+  int record_every_hours = 10;                // also at the start and the end
+  std::vector<double> at_repetitions;         // extra records (interpolated between hours)
+  std::vector<std::string> stations{"1"};     // labels written to deflections.csv
+};
+
+struct SimulationSettings {
+  int increments_per_hour = 1;                // sub-increments of each hour (>= 1)
+  double slipped_below_Pa_per_m = 10e9;       // an asphalt interface with k below this has slipped
+  double full_bond_Pa_per_m = 1e14;           // bond degree 1 at or above (100000 MPa/mm)
+  double full_slip_Pa_per_m = 1e9;            // bond degree 0 at or below (1 MPa/mm)
+  double max_damage = 0.999;                  // damage cap, < 1 (materials::kDefaultMaxDamage)
+  double strain_floor_microstrain = 1.0;      // strains below this (or compressive) use this
+};
+
+struct Project {
+  std::string name;
+  std::filesystem::path directory;  // folder of the project file (for relative paths)
+  std::vector<LayerSpec> layers;
+  Traffic traffic;
+  TemperatureSpec temperature;
+  Measurements measurements;
+  SimulationSettings settings;
+  double shift_factor = 1.0;        // φ, applies to every asphalt layer
+  std::vector<std::filesystem::path> input_files;  // every file read (for ensure_not_input)
+
+  std::size_t hours() const { return traffic.hours.size(); }
+  double depth_of_top_m(std::size_t layer) const;
+};
+
+// Applies "--set" overrides: each "/json/pointer=value"; the value is parsed as JSON, or taken
+// as a string if it is not valid JSON. Throws InputError("--set", ...) for a malformed item.
+void apply_overrides(json& document, const std::vector<std::string>& assignments);
+
+// Parses a project document. `directory` resolves relative file names. Throws InputError.
+Project parse_project(const json& document, const std::filesystem::path& directory);
+
+// Reads PROJECT.json, applies the overrides, and parses it.
+Project load_project(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace irme::simulate
