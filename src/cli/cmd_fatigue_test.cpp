@@ -97,8 +97,8 @@ const irme::cli::CommandRegistrar registrar(30, [](CLI::App& app) {
       "Simulate a constant-strain four-point-bending fatigue test (stiffness vs cycles) to a CSV file.");
   cmd->footer(
       "The beam is held at one temperature, frequency and strain amplitude. Damage grows by CalME's\n"
-      "time hardening, omega = (MN/(phi*MNp))^a with MNp = A*(strain/200)^beta*(E/3000)^gamma*(Ei/3000)^delta\n"
-      "re-evaluated continuously as the stiffness E falls (the continuous limit, computed in closed\n"
+      "time hardening, omega = (MN/(phi*MNp))^a with MNp = A*(strain/strain_ref)^beta*(E/E_ref)^gamma*\n"
+      "(Ei/E_ref)^delta re-evaluated continuously as the stiffness E falls (the continuous limit, computed in closed\n"
       "form; docs/materials.md). E and Ei come from the material's master curve at the temperature and\n"
       "the loading time of the frequency (the material's convention, 1/(2*pi*f) by default).\n\n"
       "Output columns: cycles (load cycles, not millions), stiffness_MPa, stiffness_ratio (E/Ei),\n"
@@ -109,8 +109,7 @@ const irme::cli::CommandRegistrar registrar(30, [](CLI::App& app) {
       "  irme fatigue-test data/materials/hvs-top-lift.json --temperature 20 --frequency 10 \\\n"
       "      --strain 400 -o beam.csv");
   cmd->add_option("material", opts->material, "Material file with a \"fatigue\" block (JSON, docs/materials.md)")
-      ->required()
-      ->check(CLI::ExistingFile);
+      ->required();
   cmd->add_option("--temperature", opts->temperature,
                   "Test temperature: a number in degrees C, or with a unit (\"68 F\")")
       ->required();

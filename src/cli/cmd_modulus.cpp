@@ -65,8 +65,7 @@ const irme::cli::CommandRegistrar registrar(20, [](CLI::App& app) {
       "Example (seed paper Table 2, E_ref = 9028 MPa):\n"
       "  irme modulus data/materials/hvs-top-lift.json --temperature 20 --loading-time 0.015");
   cmd->add_option("material", opts->material, "Material file (JSON, docs/materials.md)")
-      ->required()
-      ->check(CLI::ExistingFile);
+      ->required();
   cmd->add_option("--temperature", opts->temperature,
                   "Temperature: a number in degrees C, or with a unit (\"68 F\", \"293.15 K\")")
       ->required();
