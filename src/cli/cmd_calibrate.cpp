@@ -1,0 +1,101 @@
+// irme calibrate — fit the shift factor φ (or other project values) to measured MDD deflections.
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include "command_registry.hpp"
+#include "irme/io/atomic_file.hpp"
+#include "irme/io/json_input.hpp"
+#include "irme/simulate/calibration.hpp"
+#include "irme/simulate/outputs.hpp"
+#include "irme/simulate/project.hpp"
+
+namespace {
+
+struct CalibrateOptions {
+  std::string project;
+  std::string measured;
+  std::string output;
+  std::vector<std::string> parameters;
+  std::vector<std::string> sets;
+  int max_iterations = 50;
+};
+
+void run_calibrate(const CalibrateOptions& o) {
+  using namespace irme::simulate;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto doc = irme::io::read_json_file(o.project);
+  apply_overrides(doc, o.sets);
+  auto dir = std::filesystem::path(o.project).parent_path();
+  if (dir.empty()) dir = ".";
+  const auto measured = read_deflections_csv(o.measured);
+  {
+    const Project p = parse_project(doc, dir);  // validates, and lists the inputs
+    auto inputs = p.input_files;
+    inputs.push_back(o.project);
+    inputs.push_back(o.measured);
+    for (const char* name : {"calibration.json", "deflections.csv", "calibration.svg"})
+      irme::io::ensure_not_input(std::filesystem::path(o.output) / name, inputs);
+  }
+  CalibrationOptions co;
+  if (!o.parameters.empty()) co.parameters = o.parameters;
+  co.max_iterations = o.max_iterations;
+  fmt::print(stderr, "calibrate: fitting {} parameter(s) to {} measured rows\n", co.parameters.size(), measured.size());
+  const auto s = calibrate(doc, dir, measured, co);
+  const Project p = parse_project(doc, dir);
+  std::vector<irme::io::OutputFile> files;
+  auto j = calibration_json(s);
+  j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  files.push_back({"calibration.json", j.dump(2) + "\n"});
+  files.push_back({"deflections.csv", deflections_csv(s.calculated)});
+  files.push_back({"calibration.svg", deflection_plot(p, s.curves, measured)});
+  irme::io::write_files_atomically(o.output, files);
+  for (const auto& cp : s.parameters)
+    fmt::print(stderr, "calibrate: {} = {:.6g} (standard error {:.3g}; start {:.6g})\n", cp.pointer, cp.value,
+               cp.standard_error, cp.initial);
+  fmt::print(stderr, "calibrate: rmse(log10) = {:.4g} over {} residuals, {} simulations; wrote {}/\n", s.rmse_log10, s.n,
+             s.simulations, o.output);
+  if (!s.usable) {
+    fmt::print(stderr, "calibrate: fit not usable: {}\n", s.message);
+    irme::cli::set_exit_code(3);
+  }
+}
+
+const irme::cli::CommandRegistrar registrar(60, [](CLI::App& app) {
+  auto opts = std::make_shared<CalibrateOptions>();
+  auto* cmd = app.add_subcommand("calibrate", "Fit the shift factor (or other project values) to measured MDD deflections.");
+  cmd->footer(
+      "Minimises the sum of squared log10(calculated/measured) deflections over the measured rows\n"
+      "(Ceres Levenberg-Marquardt, numeric derivatives; each evaluation is one full simulation).\n"
+      "Positive parameters are fitted as their logarithm. Calculated values are at each row's\n"
+      "repetitions (interpolated between hour boundaries), load and depth, at the measurement speed,\n"
+      "relative to the anchor. Method: docs/calibration.md.\n\n"
+      "MEASURED.csv columns: repetitions,load_kN,station,depth_m,deflection_m (positive down; rows\n"
+      "with deflection <= 0 are skipped). Writes OUTDIR/calibration.json\n"
+      "({\"parameters\": {\"/shift_factor\": {\"value\", \"standard_error\"}}, \"rmse_log10\", \"n\"}),\n"
+      "deflections.csv (calculated at the measured rows) and calibration.svg (measured markers,\n"
+      "calculated lines per depth). Exit 2 for bad input, 3 if the fit is not usable.\n\n"
+      "Example:\n"
+      "  irme calibrate examples/hvs-section/project.json --measured mdd.csv -o out/cal\n"
+      "  irme calibrate project.json --measured mdd.csv -o out/cal2 --parameter /shift_factor \\\n"
+      "       --parameter /layers/4/E0 --set /layers/4/E0=70e6");
+  cmd->add_option("project", opts->project, "Project file (JSON, docs/project-file.md)")->required();
+  cmd->add_option("--measured", opts->measured, "Measured deflections (CSV)")->required();
+  cmd->add_option("-o,--output", opts->output, "Output directory (created if missing)")->required();
+  cmd->add_option("--parameter", opts->parameters,
+                  "JSON pointer of a numeric project value to fit (repeatable; default /shift_factor)")
+      ->expected(1)
+      ->take_all();
+  cmd->add_option("--set", opts->sets, "Override a project value first: /json/pointer=value (repeatable)")
+      ->expected(1)
+      ->take_all();
+  cmd->add_option("--max-iterations", opts->max_iterations, "Levenberg-Marquardt iterations (default 50)")
+      ->check(CLI::Range(1, 1000));
+  cmd->callback([opts] { run_calibrate(*opts); });
+});
+
+}  // namespace

@@ -1,0 +1,260 @@
+#include "irme/simulate/calibration.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <tuple>
+
+#include <ceres/ceres.h>
+#include <Eigen/Dense>
+
+#include "irme/core/error.hpp"
+#include "irme/io/csv.hpp"
+
+namespace irme::simulate {
+namespace {
+
+using Key = std::tuple<double, double, double>;  // repetitions, load, depth
+
+}  // namespace
+
+Project project_for_measurements(const nlohmann::json& document, const std::filesystem::path& directory,
+                                 const std::vector<DeflectionRow>& measured) {
+  Project p = parse_project(document, directory);
+  auto& m = p.measurements;
+  m.depths_m.clear();
+  m.loads_N.clear();
+  m.stations.clear();
+  m.at_repetitions.clear();
+  for (const auto& r : measured) {
+    if (std::find(m.depths_m.begin(), m.depths_m.end(), r.depth_m) == m.depths_m.end()) m.depths_m.push_back(r.depth_m);
+    if (std::find(m.loads_N.begin(), m.loads_N.end(), r.load_N) == m.loads_N.end()) m.loads_N.push_back(r.load_N);
+    if (std::find(m.stations.begin(), m.stations.end(), r.station) == m.stations.end()) m.stations.push_back(r.station);
+  }
+  double total = 0.0;
+  for (const auto& h : p.traffic.hours) total += double(h.repetitions);
+  for (std::size_t i = 0; i < measured.size(); ++i) {
+    if (measured[i].repetitions > total)
+      throw InputError("measured row " + std::to_string(i + 1),
+                       "repetitions " + io::format_number(measured[i].repetitions) + " are beyond the end of the test (" +
+                           io::format_number(total) + ")");
+    if (measured[i].depth_m >= m.anchor_depth_m)
+      throw InputError("measured row " + std::to_string(i + 1),
+                       "depth " + io::format_number(measured[i].depth_m) + " m is not above the anchor");
+  }
+  return p;
+}
+
+namespace {
+
+std::vector<double> measured_repetitions(const std::vector<DeflectionRow>& measured) {
+  std::vector<double> reps;
+  for (const auto& r : measured) reps.push_back(r.repetitions);
+  std::sort(reps.begin(), reps.end());
+  reps.erase(std::unique(reps.begin(), reps.end()), reps.end());
+  return reps;
+}
+
+// Runs one simulation; returns calculated rows at the measured rows (same order).
+std::vector<DeflectionRow> run_at_measured(const Project& p, const std::vector<DeflectionRow>& measured, bool* usable,
+                                           std::vector<DeflectionRow>* curves) {
+  const HvsSimulation sim(p);
+  MemoryRecorder rec;
+  RunOptions ro;
+  ro.regular_records = curves != nullptr;
+  ro.extra_repetitions = measured_repetitions(measured);
+  const auto summary = sim.run({&rec}, ro);
+  if (usable) *usable = summary.usable;
+  const auto rows = deflection_rows(sim, rec.deflections, ro.extra_repetitions, false, p.measurements.loads_N);
+  std::map<Key, double> calc;
+  for (const auto& r : rows) calc[{r.repetitions, r.load_N, r.depth_m}] = r.deflection_m;
+  std::vector<DeflectionRow> out;
+  for (const auto& m : measured) {
+    DeflectionRow c = m;
+    auto it = calc.find({m.repetitions, m.load_N, m.depth_m});
+    c.deflection_m = it == calc.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
+    out.push_back(c);
+  }
+  if (curves) {
+    *curves = deflection_rows(sim, rec.deflections, {}, true, p.measurements.loads_N);
+    // one station is enough for the curves (all stations are calculated alike)
+    std::vector<DeflectionRow> first;
+    for (const auto& r : *curves)
+      if (r.station == p.measurements.stations.front()) first.push_back(r);
+    *curves = std::move(first);
+  }
+  return out;
+}
+
+struct Evaluator {
+  nlohmann::json document;
+  std::filesystem::path directory;
+  const std::vector<DeflectionRow>* measured = nullptr;
+  std::vector<std::size_t> used;  // measured rows with positive deflection
+  std::vector<std::string> pointers;
+  std::vector<bool> log_param;
+  mutable int simulations = 0;
+
+  nlohmann::json with(const double* x) const {
+    nlohmann::json d = document;
+    for (std::size_t i = 0; i < pointers.size(); ++i)
+      d[nlohmann::json::json_pointer(pointers[i])] = log_param[i] ? std::exp(x[i]) : x[i];
+    return d;
+  }
+
+  bool residuals(const double* x, double* r) const {
+    ++simulations;
+    try {
+      const auto d = with(x);
+      const Project p = project_for_measurements(d, directory, *measured);
+      bool ok = true;
+      const auto calc = run_at_measured(p, *measured, &ok, nullptr);
+      if (!ok) return false;
+      for (std::size_t i = 0; i < used.size(); ++i) {
+        const double c = calc[used[i]].deflection_m;
+        if (!(c > 0.0) || !std::isfinite(c)) return false;
+        r[i] = std::log10(c) - std::log10((*measured)[used[i]].deflection_m);
+      }
+      return true;
+    } catch (const InputError&) {
+      return false;  // a trial value the project rejects (e.g. a negative modulus) is infeasible
+    }
+  }
+};
+
+struct CostFunctor {
+  const Evaluator* e;
+  bool operator()(double const* const* parameters, double* residuals) const { return e->residuals(parameters[0], residuals); }
+};
+
+}  // namespace
+
+std::vector<DeflectionRow> calculate_at_measured(const nlohmann::json& document, const std::filesystem::path& directory,
+                                                 const std::vector<DeflectionRow>& measured, bool* usable) {
+  return run_at_measured(project_for_measurements(document, directory, measured), measured, usable, nullptr);
+}
+
+CalibrationSummary calibrate(const nlohmann::json& document, const std::filesystem::path& directory,
+                             const std::vector<DeflectionRow>& measured, const CalibrationOptions& options) {
+  if (options.parameters.empty()) throw InputError("--parameter", "no parameters to fit");
+  Evaluator ev;
+  ev.document = document;
+  ev.directory = directory;
+  ev.measured = &measured;
+  CalibrationSummary s;
+  std::vector<double> x;
+  for (const auto& ptr : options.parameters) {
+    nlohmann::json::json_pointer jp;
+    try {
+      jp = nlohmann::json::json_pointer(ptr);
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError("--parameter", "malformed JSON pointer \"" + ptr + "\": " + e.what());
+    }
+    double v = 0.0;
+    if (ptr == "/shift_factor" && !document.contains("shift_factor")) {
+      v = 1.0;  // the default
+    } else {
+      if (!document.contains(jp) || !document.at(jp).is_number())
+        throw InputError("--parameter", "\"" + ptr + "\" does not name a number in the project (use plain numbers for fitted values)");
+      v = document.at(jp).get<double>();
+    }
+    if (std::find(ev.pointers.begin(), ev.pointers.end(), ptr) != ev.pointers.end())
+      throw InputError("--parameter", "\"" + ptr + "\" given twice");
+    const bool lg = v > 0.0;
+    ev.pointers.push_back(ptr);
+    ev.log_param.push_back(lg);
+    x.push_back(lg ? std::log(v) : v);
+    s.parameters.push_back({ptr, v, v, 0.0, lg});
+  }
+  for (std::size_t i = 0; i < measured.size(); ++i) {
+    if (measured[i].deflection_m > 0.0) ev.used.push_back(i);
+    else ++s.skipped;
+  }
+  s.n = ev.used.size();
+  const std::size_t p = x.size();
+  if (s.n <= p) throw InputError("--measured", "need more positive measured deflections (" + std::to_string(s.n) +
+                                                   ") than parameters (" + std::to_string(p) + ")");
+  // Validate the starting point (bad input is an InputError, not a failed fit).
+  (void)project_for_measurements(ev.with(x.data()), directory, measured);
+
+  ceres::NumericDiffOptions nd;
+  nd.relative_step_size = 1e-4;
+  auto* cost = new ceres::DynamicNumericDiffCostFunction<CostFunctor, ceres::CENTRAL>(new CostFunctor{&ev},
+                                                                                        ceres::TAKE_OWNERSHIP, nd);
+  cost->AddParameterBlock(static_cast<int>(p));
+  cost->SetNumResiduals(static_cast<int>(s.n));
+  ceres::Problem problem;
+  problem.AddResidualBlock(cost, nullptr, x.data());
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = options.max_iterations;
+  so.function_tolerance = options.function_tolerance;
+  so.parameter_tolerance = options.parameter_tolerance;
+  so.gradient_tolerance = 1e-12;
+  so.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  s.iterations = static_cast<int>(summary.iterations.size());
+  s.usable = summary.IsSolutionUsable() && summary.termination_type != ceres::NO_CONVERGENCE;
+  s.message = summary.BriefReport();
+
+  // Residuals and Jacobian at the optimum.
+  double final_cost = 0.0;
+  std::vector<double> res;
+  ceres::CRSMatrix jac;
+  const bool evaluated = problem.Evaluate(ceres::Problem::EvaluateOptions(), &final_cost, &res, nullptr, &jac);
+  if (!evaluated) {
+    s.usable = false;
+    s.message += "; the model could not be evaluated at the optimum";
+  } else {
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(jac.num_rows, jac.num_cols);
+    for (int r = 0; r < jac.num_rows; ++r)
+      for (int k = jac.rows[r]; k < jac.rows[r + 1]; ++k) J(r, jac.cols[k]) = jac.values[k];
+    double ssr = 0.0;
+    for (double r : res) ssr += r * r;
+    s.rmse_log10 = std::sqrt(ssr / double(res.size()));
+    const double s2 = ssr / double(res.size() - p);
+    const Eigen::MatrixXd JtJ = J.transpose() * J;
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(JtJ);
+    if (!lu.isInvertible()) {
+      s.usable = false;
+      s.message += "; JᵀJ is singular (parameters not identifiable from these measurements)";
+    }
+    const Eigen::MatrixXd cov = lu.isInvertible() ? Eigen::MatrixXd(s2 * lu.inverse()) : Eigen::MatrixXd::Zero(p, p);
+    for (std::size_t i = 0; i < p; ++i) {
+      auto& cp = s.parameters[i];
+      cp.value = cp.log_transformed ? std::exp(x[i]) : x[i];
+      const double se = std::sqrt(std::max(0.0, cov(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i))));
+      cp.standard_error = cp.log_transformed ? cp.value * se : se;
+    }
+  }
+  // Final run with the fitted values: calculated rows and curves for the plot.
+  bool ok = true;
+  const Project fp = project_for_measurements(ev.with(x.data()), directory, measured);
+  s.calculated = run_at_measured(fp, measured, &ok, &s.curves);
+  s.simulations = ev.simulations + 1;
+  if (!ok) s.usable = false;
+  return s;
+}
+
+nlohmann::json calibration_json(const CalibrationSummary& s) {
+  nlohmann::json j;
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto& p : s.parameters)
+    params[p.pointer] = {{"value", p.value},
+                         {"standard_error", p.standard_error},
+                         {"initial", p.initial},
+                         {"fitted_as", p.log_transformed ? "ln(value)" : "value"}};
+  j["parameters"] = params;
+  j["rmse_log10"] = s.rmse_log10;
+  j["n"] = s.n;
+  j["skipped_nonpositive"] = s.skipped;
+  j["usable"] = s.usable;
+  j["iterations"] = s.iterations;
+  j["simulations"] = s.simulations;
+  j["message"] = s.message;
+  return j;
+}
+
+}  // namespace irme::simulate

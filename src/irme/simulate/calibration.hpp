@@ -1,0 +1,70 @@
+// irme/simulate/calibration.hpp — fitting project parameters (φ by default) to measured MDD
+// deflections (seed paper §3.1: "the only parameter to be calibrated is the shift factor φ").
+//
+// Residuals: r_i = log10(calculated_i) − log10(measured_i), one per measured row with a positive
+// deflection; the calculated value is the simulation's deflection at the row's repetitions
+// (interpolated linearly between the two hour boundaries around it), load and depth. Each
+// parameter is a JSON pointer into the project document (its value must be a number); a
+// positive start value is fitted as its natural logarithm (so it stays positive), others as is.
+// Minimiser: Ceres Levenberg–Marquardt on a DynamicNumericDiffCostFunction (central differences,
+// every residual evaluation one full simulation). Standard errors from the Jacobian at the
+// optimum: Cov = s²·(JᵀJ)⁻¹, s² = SSR/(n − p), mapped through exp() by the delta method.
+// docs/calibration.md has the details.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "irme/simulate/hvs_simulation.hpp"
+
+namespace irme::simulate {
+
+struct CalibrationOptions {
+  std::vector<std::string> parameters{"/shift_factor"};  // JSON pointers into the project
+  int max_iterations = 50;
+  double function_tolerance = 1e-10;
+  double parameter_tolerance = 1e-8;
+};
+
+struct CalibratedParameter {
+  std::string pointer;
+  double initial = 0.0;
+  double value = 0.0;
+  double standard_error = 0.0;
+  bool log_transformed = false;
+};
+
+struct CalibrationSummary {
+  bool usable = false;
+  std::string message;
+  std::vector<CalibratedParameter> parameters;
+  double rmse_log10 = 0.0;
+  std::size_t n = 0;                        // residuals used
+  std::size_t skipped = 0;                  // measured rows with deflection <= 0
+  int iterations = 0;
+  int simulations = 0;
+  std::vector<DeflectionRow> calculated;    // at the measured rows, in their order (skipped ones too)
+  std::vector<DeflectionRow> curves;        // regular records with the calibrated values, for plots
+};
+
+// The project document with measurements matching the measured rows: depths, loads and stations
+// are those of the measured file (in order of first appearance), records at the measured
+// repetitions only. Throws InputError if a measured repetition count is beyond the test.
+Project project_for_measurements(const nlohmann::json& document, const std::filesystem::path& directory,
+                                 const std::vector<DeflectionRow>& measured);
+
+// Calculated deflections at the measured rows for the document as it is.
+std::vector<DeflectionRow> calculate_at_measured(const nlohmann::json& document, const std::filesystem::path& directory,
+                                                 const std::vector<DeflectionRow>& measured, bool* usable = nullptr);
+
+// Fits the parameters. Throws InputError for a pointer that does not name a number in the
+// document ("--parameter"); numerical trouble is reported in the summary (usable = false).
+CalibrationSummary calibrate(const nlohmann::json& document, const std::filesystem::path& directory,
+                             const std::vector<DeflectionRow>& measured, const CalibrationOptions& options = {});
+
+nlohmann::json calibration_json(const CalibrationSummary& s);
+
+}  // namespace irme::simulate
