@@ -35,6 +35,10 @@ double number_option(const std::string& text, const char* option) {
 void run_fatigue_test(const FatigueTestOptions& o) {
   namespace m = irme::materials;
   const double T = irme::parse_temperature_C(o.temperature, "--temperature");
+  if (!(T > -273.15)) {
+    throw irme::InputError("--temperature", "temperature must be above absolute zero (-273.15 C), got " +
+                                                o.temperature);
+  }
   const double f = irme::parse_quantity(o.frequency, irme::Dimension::frequency_Hz, "--frequency");
   if (!(f > 0.0)) throw irme::InputError("--frequency", "frequency must be positive, got " + o.frequency);
   const double strain = number_option(o.strain, "--strain");

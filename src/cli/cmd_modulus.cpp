@@ -33,6 +33,10 @@ double damage_option(const std::string& text) {
 void run_modulus(const ModulusOptions& o) {
   const auto material = irme::materials::read_material_file(o.material);
   const double T = irme::parse_temperature_C(o.temperature, "--temperature");
+  if (!(T > -273.15)) {
+    throw irme::InputError("--temperature", "temperature must be above absolute zero (-273.15 C), got " +
+                                                o.temperature);
+  }
   double lt = 0.0;
   if (!o.frequency.empty()) {
     const double f = irme::parse_quantity(o.frequency, irme::Dimension::frequency_Hz, "--frequency");

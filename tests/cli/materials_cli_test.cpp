@@ -110,7 +110,8 @@ TEST_F(MaterialsCli, ModulusRejectsBadOptions) {
                         Case{"--temperature 20 --loading-time -0.1", "--loading-time", "-0.1"},
                         Case{"--temperature 20 --frequency 10 --damage 1", "--damage", "1"},
                         Case{"--temperature 20 --frequency 10 --damage -0.1", "--damage", "-0.1"},
-                        Case{"--temperature 20", "--frequency", "--loading-time"}}) {
+                        Case{"--temperature 20", "--frequency", "--loading-time"},
+                        Case{"--temperature -300 --frequency 10", "--temperature", "-300"}}) {
     const CliRun r = run("modulus " + m + " " + c.args);
     EXPECT_EQ(r.status, 2) << c.args;
     EXPECT_NE(r.err.find("error: " + c.where), std::string::npos) << r.err;

@@ -96,7 +96,8 @@ struct BeamTest {
 };
 
 // What the master curve says about a beam's condition (independent of the fatigue parameters;
-// compute once per beam in a fit).
+// compute once per beam in a fit). A caller that prefers a measured initial stiffness as Ei may
+// fill it in directly: intact_modulus_MPa = Ei, span = log10 Ei − δ.
 struct BeamCondition {
   double loading_time_s = 0.0;
   double intact_modulus_MPa = 0.0;  // Ei
