@@ -2,6 +2,7 @@
 #include "irme/response/detail/grid.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -11,10 +12,10 @@ namespace {
 struct GaussRule {
   std::vector<double> x, w;
   explicit GaussRule(int n) : x(n), w(n) {
-    // Newton iteration on P_n from Chebyshev-like starting values (Numerical Recipes gauleg).
+    // Newton iteration on P_n (Numerical Recipes gauleg), ascending nodes.
     for (int i = 0; i < n; ++i) {
       double z = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5));
-      double pp = 0.0;
+      double pp = 1.0;
       for (int it = 0; it < 100; ++it) {
         double p1 = 1.0, p2 = 0.0;
         for (int j = 1; j <= n; ++j) {
@@ -27,78 +28,158 @@ struct GaussRule {
         z = z1 - p1 / pp;
         if (std::fabs(z - z1) < 1e-16) break;
       }
-      x[n - 1 - i] = z;   // ascending
+      x[n - 1 - i] = z;
       w[n - 1 - i] = 2.0 / ((1.0 - z * z) * pp * pp);
     }
   }
 };
 
-const GaussRule& rule() {
-  static const GaussRule r(kGaussOrder);
-  return r;
+const GaussRule& rule(int n) {
+  static const GaussRule k(kKernelOrder), f(kFineOrder);
+  return n == kKernelOrder ? k : f;
 }
 
-// Θ: radians of the fastest oscillation allowed across one piece.
-constexpr double kTheta = 0.8 * 2.0 * std::numbers::pi;
-// β: the geometric refinement reaches down to m = β / H_eq.
-constexpr double kBeta = 0.05;
+// Θ: radians of the fastest oscillation across one fine piece (kFineOrder nodes).
+constexpr double kTheta = 6.0 * std::numbers::pi;
+// First kernel panel [0, kBeta/H] and the geometric ratio.
+constexpr double kBeta = 0.25;
+constexpr double kRatio = 2.0;
+
+// J2 without cancellation at small arguments.
+inline double bessel_j2(double x, double j0x, double j1x) {
+  if (x < 2.0) {
+    const double h2 = 0.25 * x * x;
+    double term = h2 / 2.0, sum = term;
+    for (int k = 1; k < 30; ++k) {
+      term *= -h2 / (k * (k + 2.0));
+      sum += term;
+      if (std::fabs(term) < 1e-17 * std::fabs(sum)) break;
+    }
+    return sum;
+  }
+  return 2.0 * j1x / x - j0x;
+}
+
+// T[k][c] = (2k+1)/2 · w_c · P_k(t_c): Legendre coefficients from values at the kernel nodes.
+const std::array<std::array<double, kKernelOrder>, kKernelOrder>& legendre_transform() {
+  static const auto T = [] {
+    std::array<std::array<double, kKernelOrder>, kKernelOrder> t{};
+    const auto& x = gauss_nodes(kKernelOrder);
+    const auto& w = gauss_weights(kKernelOrder);
+    for (int c = 0; c < kKernelOrder; ++c) {
+      double p0 = 1.0, p1 = x[c];
+      for (int k = 0; k < kKernelOrder; ++k) {
+        const double pk = k == 0 ? p0 : p1;
+        t[k][c] = 0.5 * (2.0 * k + 1.0) * w[c] * pk;
+        if (k >= 1) {
+          const double p2 = ((2.0 * k + 1.0) * x[c] * p1 - k * p0) / (k + 1.0);
+          p0 = p1;
+          p1 = p2;
+        }
+      }
+    }
+    return t;
+  }();
+  return T;
+}
 
 }  // namespace
 
-const std::vector<double>& gauss_nodes() { return rule().x; }
-const std::vector<double>& gauss_weights() { return rule().w; }
+const std::vector<double>& gauss_nodes(int order) { return rule(order).x; }
+const std::vector<double>& gauss_weights(int order) { return rule(order).w; }
 
-double BasePanels::lower(std::size_t p) const {
+double KernelPanels::lower(std::size_t p) const {
   if (p == 0) return 0.0;
-  if (p <= breaks.size()) return breaks[p - 1];
-  return delta0 * static_cast<double>(p - breaks.size());
+  return m1 * std::pow(q, static_cast<double>(p - 1));
 }
 
-std::size_t BasePanels::panels_below(double m_cut) const {
+std::size_t KernelPanels::panels_below(double m_cut) const {
   if (!(m_cut > 0.0)) return 0;
-  std::size_t p = 0;
-  while (p <= breaks.size() && lower(p) < m_cut) ++p;
-  if (p <= breaks.size()) return p;
-  // Regular panels: lower(p) = Δ0·(p − J) for p > J = breaks.size().
-  // Their count is ceil(m_cut/Δ0) − 1.
-  const double extra = std::max(0.0, std::ceil(m_cut / delta0) - 1.0);
-  return breaks.size() + 1 + static_cast<std::size_t>(extra);
+  std::size_t p = 1;
+  while (lower(p) < m_cut && p < 4096) ++p;
+  return p;
 }
 
-BasePanels make_base_panels(double radius_m, double equivalent_depth_m) {
-  BasePanels b;
-  b.delta0 = kTheta / radius_m;
-  const double m_low = kBeta / std::max(equivalent_depth_m, radius_m);
-  int J = 0;
-  while (b.delta0 * std::ldexp(1.0, -J) > m_low && J < 60) ++J;
-  // breaks = b_J, ..., b_1 with b_j = Δ0·2^-j: base panel 0 is [0, b_J], panel J is [b_1, Δ0],
-  // panel J + i is [i·Δ0, (i + 1)·Δ0].
-  for (int j = J; j >= 1; --j) b.breaks.push_back(b.delta0 * std::ldexp(1.0, -j));
-  return b;
+KernelPanels make_kernel_panels(double equivalent_depth_m) {
+  KernelPanels k;
+  k.m1 = kBeta / equivalent_depth_m;
+  k.q = kRatio;
+  return k;
 }
 
-void level_nodes(const BasePanels& base, int level, std::size_t panels, std::vector<double>& m,
-                 std::vector<double>& w, std::vector<std::size_t>& offsets) {
-  const auto& gx = gauss_nodes();
-  const auto& gw = gauss_weights();
-  m.clear();
-  w.clear();
-  offsets.assign(1, 0);
-  const double max_width = base.delta0 * std::ldexp(1.0, -level);
+std::vector<double> kernel_nodes(const KernelPanels& k, std::size_t panels) {
+  const auto& gx = gauss_nodes(kKernelOrder);
+  std::vector<double> m;
+  m.reserve(panels * kKernelOrder);
   for (std::size_t p = 0; p < panels; ++p) {
-    const double lo = base.lower(p), hi = base.upper(p);
-    const int pieces = std::max(1, static_cast<int>(std::ceil((hi - lo) / max_width - 1e-9)));
+    const double lo = k.lower(p), hi = k.upper(p);
+    for (int c = 0; c < kKernelOrder; ++c) m.push_back(0.5 * (lo + hi) + 0.5 * (hi - lo) * gx[c]);
+  }
+  return m;
+}
+
+RadialWeights radial_weights(const KernelPanels& k, std::size_t panels, double a, double r) {
+  constexpr int n = kKernelOrder;
+  RadialWeights W;
+  W.panels = panels;
+  for (auto* v : {&W.w0m, &W.w1m, &W.w0, &W.w1, &W.w2}) v->assign(panels * n, 0.0);
+  const auto& fx = gauss_nodes(kFineOrder);
+  const auto& fw = gauss_weights(kFineOrder);
+  const auto& T = legendre_transform();
+  for (std::size_t p = 0; p < panels; ++p) {
+    const double lo = k.lower(p), hi = k.upper(p);
+    const int pieces = std::max(1, static_cast<int>(std::ceil((hi - lo) * (r + a) / kTheta)));
     const double width = (hi - lo) / pieces;
+    std::array<double, n> M0m{}, M1m{}, M0{}, M1{}, M2{};
     for (int s = 0; s < pieces; ++s) {
-      const double a = lo + s * width;
-      const double half = 0.5 * width, mid = a + half;
-      for (int g = 0; g < kGaussOrder; ++g) {
-        m.push_back(mid + half * gx[g]);
-        w.push_back(half * gw[g]);
+      const double half = 0.5 * width, mid = lo + (s + 0.5) * width;
+      for (int g = 0; g < kFineOrder; ++g) {
+        const double m = mid + half * fx[g];
+        const double f = half * fw[g] * ::j1(m * a);
+        double j0 = 1.0, j1 = 0.0, j2 = 0.0;
+        if (r > 0.0) {
+          const double x = m * r;
+          j0 = ::j0(x);
+          j1 = ::j1(x);
+          j2 = bessel_j2(x, j0, j1);
+        }
+        const double b0 = f * j0, b1 = f * j1, b2 = f * j2, inv_m = 1.0 / m;
+        const double b0m = b0 * inv_m, b1m = b1 * inv_m;
+        const double t = (2.0 * m - lo - hi) / (hi - lo);
+        double p0 = 1.0, p1 = t;
+        for (int kk = 0; kk < n; ++kk) {
+          const double pk = kk == 0 ? p0 : p1;
+          M0m[kk] += b0m * pk;
+          M1m[kk] += b1m * pk;
+          M0[kk] += b0 * pk;
+          M1[kk] += b1 * pk;
+          M2[kk] += b2 * pk;
+          if (kk >= 1) {
+            const double p2 = ((2.0 * kk + 1.0) * t * p1 - kk * p0) / (kk + 1.0);
+            p0 = p1;
+            p1 = p2;
+          }
+        }
       }
     }
-    offsets.push_back(m.size());
+    for (int c = 0; c < n; ++c) {
+      double s0m = 0, s1m = 0, s0 = 0, s1 = 0, s2 = 0;
+      for (int kk = 0; kk < n; ++kk) {
+        s0m += T[kk][c] * M0m[kk];
+        s1m += T[kk][c] * M1m[kk];
+        s0 += T[kk][c] * M0[kk];
+        s1 += T[kk][c] * M1[kk];
+        s2 += T[kk][c] * M2[kk];
+      }
+      const std::size_t j = p * n + c;
+      W.w0m[j] = s0m;
+      W.w1m[j] = s1m;
+      W.w0[j] = s0;
+      W.w1[j] = s1;
+      W.w2[j] = s2;
+    }
   }
+  return W;
 }
 
 }  // namespace irme::response::detail

@@ -2,6 +2,7 @@
 // superposition of circular loads in Cartesian coordinates. Method: docs/response.md.
 #include "irme/response/layered_elastic.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -25,19 +26,18 @@ namespace {
 
 constexpr double kInterfaceTolerance_m = 1e-9;
 
-// J2 without cancellation at small arguments.
-inline double bessel_j2(double x, double j0x, double j1x) {
-  if (x < 2.0) {
-    const double h2 = 0.25 * x * x;
-    double term = h2 / 2.0, sum = term;  // (x/2)^2 / (0! 2!)
-    for (int k = 1; k < 30; ++k) {
-      term *= -h2 / (k * (k + 2.0));
-      sum += term;
-      if (std::fabs(term) < 1e-17 * std::fabs(sum)) break;
-    }
-    return sum;
+// Dot product with four accumulators (lets the compiler vectorise without -ffast-math).
+inline double dot(const double* a, const double* b, std::size_t n) {
+  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    s0 += a[i] * b[i];
+    s1 += a[i + 1] * b[i + 1];
+    s2 += a[i + 2] * b[i + 2];
+    s3 += a[i + 3] * b[i + 3];
   }
-  return 2.0 * j1x / x - j0x;
+  for (; i < n; ++i) s0 += a[i] * b[i];
+  return (s0 + s1) + (s2 + s3);
 }
 
 // Odemark equivalent depth of the structure on the half-space's modulus.
@@ -86,36 +86,26 @@ struct ResponseModel::Impl {
 
   std::vector<Station> stations;
   std::vector<std::size_t> point_station;
+  std::vector<std::size_t> station_need;  // kernel nodes each station needs
 
-  struct Level {
-    std::size_t group = 0;
-    int k = 0;
-    std::vector<double> m, w, j1a;
-    std::vector<std::size_t> offsets;
-    std::vector<double> exp_mh;  // [node * nfinite + i]
-    // Stations used at this level and the number of nodes each needs.
-    std::vector<std::size_t> station_ids, station_need;
-    std::vector<double> es, et;           // per slot per node: e^{-mσ}, e^{-mt}
-    mutable std::vector<KernelValues> values;  // per slot per node
-  };
-  struct Group {
-    double a = 0.0;
-    detail::BasePanels base;
-    std::map<int, std::size_t> level_index;  // k -> index into levels
-  };
-  std::vector<Group> groups;
-  std::vector<Level> levels;
+  detail::KernelPanels panels;
+  std::vector<double> km;      // kernel nodes
+  std::vector<double> exp_mh;  // [node * nfinite + i]
+  std::vector<double> es, et;  // [station * N + node]
+
+  std::vector<detail::RadialWeights> radial;  // per unique (load radius, distance)
 
   struct Pair {
-    std::size_t point = 0, load = 0, level = 0, slot = 0, nodes = 0;
+    std::size_t point = 0, load = 0, station = 0, radial = 0, nodes = 0;
     double r = 0.0, c = 1.0, s = 0.0;
-    std::vector<double> b0, b1, b2;  // w·J1(ma)·J0(mr), ·J1(mr), ·J2(mr)
   };
   std::vector<Pair> pairs;
 
+  // Scratch (solve() is const but reuses these; one object per thread).
   mutable std::vector<LayerAmplitudes> amps;
   mutable std::vector<double> work;
   mutable std::vector<KernelLayer> klayers;
+  mutable std::vector<double> values;  // [(station * 6 + q) * N + node]
 
   void build(const Structure& s, const SolverOptions& o);
   std::vector<PointResponse> run(const Structure& s) const;
@@ -128,7 +118,7 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
   thickness.clear();
   for (std::size_t i = 0; i + 1 < n_layers; ++i) thickness.push_back(s.layers[i].thickness_m);
   const double tol = std::clamp(o.relative_tolerance, 1e-14, 1e-2);
-  cutoff_C = 1.3 * std::log(1.0 / tol) + 8.0;
+  cutoff_C = std::log(1.0 / tol) + 8.0;
 
   // Stations: unique (layer, depth).
   std::vector<double> z_top(n_layers, 0.0), z_bot(n_layers, kHalfSpace);
@@ -137,7 +127,6 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
     z_top[i + 1] = z_bot[i];
   }
   std::map<std::pair<std::size_t, double>, std::size_t> station_of;
-  point_station.clear();
   for (std::size_t p = 0; p < points.size(); ++p) {
     const auto& pt = points[p];
     const std::string w = "/points/" + std::to_string(p);
@@ -152,23 +141,20 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
     }
     double z = pt.z_m;
     if (z <= kInterfaceTolerance_m) z = 0.0;
-    // Layer containing z (upper one on an interface) and the interface, if any.
+    // Layer containing z (the upper one on an interface).
     std::size_t lay = 0;
     while (lay + 1 < n_layers && z > z_bot[lay] + kInterfaceTolerance_m) ++lay;
     const bool on_bottom = lay + 1 < n_layers && std::fabs(z - z_bot[lay]) <= kInterfaceTolerance_m;
     if (on_bottom) z = z_bot[lay];
-    if (lay > 0 && std::fabs(z - z_top[lay]) <= kInterfaceTolerance_m) z = z_top[lay];
     std::size_t chosen = lay;
     if (pt.layer > 0) {
       const std::size_t want = static_cast<std::size_t>(pt.layer - 1);
-      if (want == lay) {
-        chosen = lay;
-      } else if (on_bottom && want == lay + 1) {
+      if (on_bottom && want == lay + 1) {
         chosen = lay + 1;
-      } else {
+      } else if (want != lay) {
         throw InputError(w + "/layer",
-                         fmt::format("point at z = {} m lies in layer {}{}, not in layer {}", pt.z_m,
-                                     lay + 1, on_bottom ? fmt::format(" (or {} below the interface)", lay + 2) : "",
+                         fmt::format("point at z = {} m lies in layer {}{}, not in layer {}", pt.z_m, lay + 1,
+                                     on_bottom ? fmt::format(" (or {} below the interface)", lay + 2) : "",
                                      pt.layer));
       }
     }
@@ -187,113 +173,71 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
     point_station.push_back(it->second);
   }
 
-  // Groups of loads with the same radius.
-  const double Heq = equivalent_depth(s);
-  std::vector<std::size_t> load_group(loads.size());
-  for (std::size_t l = 0; l < loads.size(); ++l) {
-    std::size_t g = 0;
-    while (g < groups.size() && groups[g].a != loads[l].radius_m) ++g;
-    if (g == groups.size()) {
-      Group G;
-      G.a = loads[l].radius_m;
-      // 2× margin on H_eq so that later moduli (ResponseModel) stay covered.
-      G.base = detail::make_base_panels(G.a, 2.0 * Heq);
-      groups.push_back(std::move(G));
-    }
-    load_group[l] = g;
+  // Kernel panels on the structure's equivalent depth (2× margin for later moduli).
+  double H = 2.0 * equivalent_depth(s);
+  if (!(H > 0.0)) {
+    H = kHalfSpace;
+    for (const auto& l : loads) H = std::min(H, l.radius_m);
   }
+  panels = detail::make_kernel_panels(H);
 
-  // Pairs: level, number of base panels.
+  // Pairs; radial weight sets shared by every pair with the same (radius, distance).
   const double h1 = n_layers > 1 ? thickness[0] : kHalfSpace;
-  struct Need { std::size_t level, panels; };
-  std::vector<Need> needs;
+  std::map<std::pair<double, double>, std::size_t> radial_of;
+  std::vector<std::size_t> radial_panels;
+  station_need.assign(stations.size(), 0);
+  std::size_t max_panels = 0;
   for (std::size_t p = 0; p < points.size(); ++p) {
     const Station& st = stations[point_station[p]];
     double m_cut;
     if (st.surface) m_cut = n_layers > 1 ? cutoff_C / (2.0 * h1) : 0.0;
     else m_cut = cutoff_C / st.z;
+    const std::size_t np = panels.panels_below(m_cut);
+    max_panels = std::max(max_panels, np);
+    station_need[point_station[p]] = std::max(station_need[point_station[p]], np * detail::kKernelOrder);
     for (std::size_t l = 0; l < loads.size(); ++l) {
-      Group& G = groups[load_group[l]];
       Pair pr;
       pr.point = p;
       pr.load = l;
+      pr.station = point_station[p];
       const double dx = points[p].x_m - loads[l].x_m, dy = points[p].y_m - loads[l].y_m;
       pr.r = std::hypot(dx, dy);
       if (pr.r > 0.0) {
         pr.c = dx / pr.r;
         pr.s = dy / pr.r;
       }
-      int k = 0;
-      while (std::ldexp(1.0, k) < (pr.r + G.a) / G.a && k < 40) ++k;
-      auto it = G.level_index.find(k);
-      if (it == G.level_index.end()) {
-        Level L;
-        L.group = load_group[l];
-        L.k = k;
-        it = G.level_index.emplace(k, levels.size()).first;
-        levels.push_back(std::move(L));
+      const auto key = std::make_pair(loads[l].radius_m, pr.r);
+      auto it = radial_of.find(key);
+      if (it == radial_of.end()) {
+        it = radial_of.emplace(key, radial_panels.size()).first;
+        radial_panels.push_back(0);
       }
-      pr.level = it->second;
-      needs.push_back({pr.level, G.base.panels_below(m_cut)});
-      pairs.push_back(std::move(pr));
+      pr.radial = it->second;
+      radial_panels[pr.radial] = std::max(radial_panels[pr.radial], np);
+      pr.nodes = np * detail::kKernelOrder;
+      pairs.push_back(pr);
     }
   }
-  // Nodes of each level up to the largest need; stations and their needs.
-  const std::size_t nf = thickness.size();
-  for (std::size_t li = 0; li < levels.size(); ++li) {
-    Level& L = levels[li];
-    std::size_t panels = 0;
-    for (std::size_t q = 0; q < pairs.size(); ++q) {
-      if (needs[q].level == li) panels = std::max(panels, needs[q].panels);
-    }
-    const Group& G = groups[L.group];
-    detail::level_nodes(G.base, L.k, panels, L.m, L.w, L.offsets);
-    const std::size_t N = L.m.size();
-    L.j1a.resize(N);
-    L.exp_mh.resize(N * nf);
-    for (std::size_t j = 0; j < N; ++j) {
-      L.j1a[j] = ::j1(L.m[j] * G.a);
-      for (std::size_t i = 0; i < nf; ++i) L.exp_mh[j * nf + i] = std::exp(-L.m[j] * thickness[i]);
+  radial.resize(radial_panels.size());
+  for (const auto& [key, idx] : radial_of) {
+    radial[idx] = detail::radial_weights(panels, radial_panels[idx], key.first, key.second);
+  }
+
+  km = detail::kernel_nodes(panels, max_panels);
+  const std::size_t N = km.size(), nf = thickness.size();
+  exp_mh.resize(N * nf);
+  for (std::size_t j = 0; j < N; ++j) {
+    for (std::size_t i = 0; i < nf; ++i) exp_mh[j * nf + i] = std::exp(-km[j] * thickness[i]);
+  }
+  es.assign(stations.size() * N, 0.0);
+  et.assign(stations.size() * N, 0.0);
+  for (std::size_t sid = 0; sid < stations.size(); ++sid) {
+    for (std::size_t j = 0; j < station_need[sid]; ++j) {
+      es[sid * N + j] = std::exp(-km[j] * stations[sid].sigma_len);
+      et[sid * N + j] = std::exp(-km[j] * stations[sid].t_len);
     }
   }
-  for (std::size_t q = 0; q < pairs.size(); ++q) {
-    Pair& pr = pairs[q];
-    Level& L = levels[pr.level];
-    const std::size_t sid = point_station[pr.point];
-    std::size_t slot = 0;
-    while (slot < L.station_ids.size() && L.station_ids[slot] != sid) ++slot;
-    if (slot == L.station_ids.size()) {
-      L.station_ids.push_back(sid);
-      L.station_need.push_back(0);
-    }
-    pr.slot = slot;
-    pr.nodes = L.offsets[needs[q].panels];
-    L.station_need[slot] = std::max(L.station_need[slot], pr.nodes);
-    pr.b0.resize(pr.nodes);
-    pr.b1.resize(pr.nodes);
-    pr.b2.resize(pr.nodes);
-    for (std::size_t j = 0; j < pr.nodes; ++j) {
-      const double x = L.m[j] * pr.r;
-      const double j0 = ::j0(x), j1 = ::j1(x);
-      const double f = L.w[j] * L.j1a[j];
-      pr.b0[j] = f * j0;
-      pr.b1[j] = f * j1;
-      pr.b2[j] = f * bessel_j2(x, j0, j1);
-    }
-  }
-  for (Level& L : levels) {
-    const std::size_t N = L.m.size(), ns = L.station_ids.size();
-    L.es.assign(ns * N, 0.0);
-    L.et.assign(ns * N, 0.0);
-    L.values.assign(ns * N, KernelValues{});
-    for (std::size_t sl = 0; sl < ns; ++sl) {
-      const Station& st = stations[L.station_ids[sl]];
-      for (std::size_t j = 0; j < L.station_need[sl]; ++j) {
-        L.es[sl * N + j] = std::exp(-L.m[j] * st.sigma_len);
-        L.et[sl * N + j] = std::exp(-L.m[j] * st.t_len);
-      }
-    }
-  }
+  values.assign(stations.size() * 6 * N, 0.0);
 }
 
 std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) const {
@@ -326,34 +270,32 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) const {
   // Homogeneous half-space of the top layer at the surface (subtracted for surface stations).
   const double nu0 = s.layers[0].poisson, q0 = 1.0 - 2.0 * nu0;
   const KernelValues hs{2.0 * (1.0 - nu0), -q0, -1.0, 0.0, -(1.0 + 2.0 * nu0), -q0};
-  const std::size_t nf = thickness.size();
+  const std::size_t N = km.size(), nf = thickness.size(), ns = stations.size();
 
-  for (const Level& L : levels) {
-    const std::size_t N = L.m.size(), ns = L.station_ids.size();
-    std::size_t needed = 0;
-    for (auto v : L.station_need) needed = std::max(needed, v);
-    for (std::size_t j = 0; j < needed; ++j) {
-      const double m = L.m[j];
-      detail::solve_kernel(m, klayers, L.exp_mh.data() + j * nf, amps, work);
-      for (std::size_t sl = 0; sl < ns; ++sl) {
-        if (j >= L.station_need[sl]) continue;
-        const Station& st = stations[L.station_ids[sl]];
-        const bool finite = st.layer + 1 < n_layers;
-        KernelValues v = detail::evaluate_modes(klayers[st.layer], amps[st.layer], finite,
-                                                m * st.sigma_len, L.es[sl * N + j],
-                                                m * st.t_len, L.et[sl * N + j]);
-        if (st.surface) {
-          v.U -= klayers[0].rho * hs.U;
-          v.V -= klayers[0].rho * hs.V;
-          v.S -= hs.S;
-          v.T -= hs.T;
-          v.Sigma -= hs.Sigma;
-          v.gp -= hs.gp;
-        }
-        v.U /= m;
-        v.V /= m;
-        L.values[sl * N + j] = v;
+  for (std::size_t j = 0; j < N; ++j) {
+    const double m = km[j];
+    detail::solve_kernel(m, klayers, exp_mh.data() + j * nf, amps, work);
+    for (std::size_t sid = 0; sid < ns; ++sid) {
+      if (j >= station_need[sid]) continue;
+      const Station& st = stations[sid];
+      const bool finite = st.layer + 1 < n_layers;
+      KernelValues v = detail::evaluate_modes(klayers[st.layer], amps[st.layer], finite, m * st.sigma_len,
+                                              es[sid * N + j], m * st.t_len, et[sid * N + j]);
+      if (st.surface) {
+        v.U -= hs.U;  // ρ_0 = 1
+        v.V -= hs.V;
+        v.S -= hs.S;
+        v.T -= hs.T;
+        v.Sigma -= hs.Sigma;
+        v.gp -= hs.gp;
       }
+      double* out = values.data() + sid * 6 * N + j;
+      out[0] = v.U;
+      out[N] = v.V;
+      out[2 * N] = v.S;
+      out[3 * N] = v.T;
+      out[4 * N] = v.Sigma;
+      out[5 * N] = v.gp;
     }
   }
 
@@ -361,26 +303,20 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) const {
   std::vector<std::array<double, 9>> acc(points.size());  // ux uy uz sxx syy szz sxy sxz syz
   for (auto& a : acc) a.fill(0.0);
   for (const Pair& pr : pairs) {
-    const Level& L = levels[pr.level];
-    const std::size_t N = L.m.size();
-    const KernelValues* v = L.values.data() + pr.slot * N;
-    double iU = 0, iV = 0, iS = 0, iT = 0, iSig = 0, iD = 0;
-    for (std::size_t j = 0; j < pr.nodes; ++j) {
-      iU += v[j].U * pr.b0[j];
-      iV += v[j].V * pr.b1[j];
-      iS += v[j].S * pr.b0[j];
-      iT += v[j].T * pr.b1[j];
-      iSig += v[j].Sigma * pr.b0[j];
-      iD += v[j].gp * pr.b2[j];
-    }
+    const detail::RadialWeights& W = radial[pr.radial];
+    const double* v = values.data() + pr.station * 6 * N;
+    const double iU = dot(v, W.w0m.data(), pr.nodes);
+    const double iV = dot(v + N, W.w1m.data(), pr.nodes);
+    const double iS = dot(v + 2 * N, W.w0.data(), pr.nodes);
+    const double iT = dot(v + 3 * N, W.w1.data(), pr.nodes);
+    const double iSig = dot(v + 4 * N, W.w0.data(), pr.nodes);
+    const double iD = dot(v + 5 * N, W.w2.data(), pr.nodes);
     const CircularLoad& ld = loads[pr.load];
     const double pa = ld.pressure_Pa * ld.radius_m;
     double uz = pa * iU / (2.0 * Gref), ur = pa * iV / (2.0 * Gref);
     double szz = pa * iS, srz = pa * iT, ssum = pa * iSig, sdiff = -pa * iD;
-    const Station& st = stations[point_station[pr.point]];
-    if (st.surface) {
-      const auto c = detail::surface_half_space(s.layers[0].modulus_Pa, nu0, ld.pressure_Pa,
-                                                ld.radius_m, pr.r);
+    if (stations[pr.station].surface) {
+      const auto c = detail::surface_half_space(s.layers[0].modulus_Pa, nu0, ld.pressure_Pa, ld.radius_m, pr.r);
       uz += c.uz;
       ur += c.ur;
       szz += c.szz;
@@ -409,8 +345,7 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) const {
     const double E = s.layers[st.layer].modulus_Pa, nu = s.layers[st.layer].poisson;
     const double tr = a[3] + a[4] + a[5];
     const double c1 = (1.0 + nu) / E, c0 = nu / E;
-    R.strain = {c1 * a[3] - c0 * tr, c1 * a[4] - c0 * tr, c1 * a[5] - c0 * tr,
-                c1 * a[6],           c1 * a[7],           c1 * a[8]};
+    R.strain = {c1 * a[3] - c0 * tr, c1 * a[4] - c0 * tr, c1 * a[5] - c0 * tr, c1 * a[6], c1 * a[7], c1 * a[8]};
     R.principal_stress_Pa = detail::principal_values(R.stress_Pa);
     R.principal_strain = detail::principal_values(R.strain);
   }

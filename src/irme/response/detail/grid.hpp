@@ -1,18 +1,21 @@
 // irme/response/detail/grid.hpp — the wavenumber quadrature of the Hankel integrals.
 //
-// Point-independent, dimensionless panels (m in 1/m, but every breakpoint is a multiple of
-// 1/a or of 1/H_eq, so the layout scales with the problem and does not depend on the unit
-// system):
-//   * base panels of width Δ0 = Θ/a (a the load radius, Θ ≈ 0.8·2π), from m = Δ0 upwards;
-//   * [0, Δ0] split geometrically (halving) down to m ≈ β/H_eq, H_eq the equivalent depth of
-//     the structure (Odemark), where the kernel changes from the top layers' to the
-//     half-space's behaviour;
-//   * refinement level k: every panel cut into pieces no wider than Δ0/2^k. A load–point pair
-//     at horizontal distance r uses the smallest k with 2^k ≥ (r + a)/a, so that each piece
-//     spans at most Θ radians of the fastest oscillation of J1(ma)·J(mr);
-//   * a pair uses the base panels whose lower end lies below its own cut-off m_cut = C/z_eff.
-// Gauss–Legendre with kGaussOrder nodes on every piece. Everything a pair uses depends only on
-// that pair, on the load radius and on H_eq — never on the other points of the run.
+// The integrands are K(m)·B(m): a layered kernel K that is smooth (sums of polynomials times
+// e^{-m·d} for the depths and layer thicknesses d, no oscillation) and a Bessel factor B(m),
+// J1(ma)·J_β(mr) (β = 0, 1, 2, optionally /m), that oscillates with frequency up to r + a.
+// They are integrated by product integration:
+//   * kernel panels, geometric in m: [0, m_1], [m_1, q·m_1], [q·m_1, q²·m_1], ... with
+//     m_1 = β/H (H the structure's Odemark equivalent depth) — every exponential e^{-m d} is
+//     resolved to ~1e-10 of its local size by a panel of ratio q, whatever d is; the kernel is
+//     solved at kKernelOrder Gauss–Legendre nodes per panel and interpolated (degree
+//     kKernelOrder − 1);
+//   * the Bessel factor is integrated against the interpolation basis of each panel exactly
+//     enough: the panel is cut into ceil(width·(r + a)/Θ) pieces with kFineOrder Gauss–Legendre
+//     nodes each. This gives, per load radius a, horizontal distance r and panel, weights
+//     W_c with ∫_panel K(m) B(m) dm ≈ Σ_c K(m_c) W_c.
+//   * a load–point pair uses the panels whose lower end is below its own cut-off m_cut = C/z_eff.
+// Every breakpoint is a multiple of 1/H (dimensionless layout: the same problem in other units
+// gives the same result), and nothing a pair uses depends on the other points of the run.
 #pragma once
 
 #include <cstddef>
@@ -20,28 +23,34 @@
 
 namespace irme::response::detail {
 
-inline constexpr int kGaussOrder = 12;
+inline constexpr int kKernelOrder = 12;
+inline constexpr int kFineOrder = 16;
 
-// Nodes and weights of Gauss–Legendre on [-1, 1] with kGaussOrder points.
-const std::vector<double>& gauss_nodes();
-const std::vector<double>& gauss_weights();
+// Gauss–Legendre nodes (ascending) and weights on [-1, 1].
+const std::vector<double>& gauss_nodes(int order);
+const std::vector<double>& gauss_weights(int order);
 
-// The base panel layout for one load radius.
-struct BasePanels {
-  double delta0 = 0.0;             // width of the regular panels, 1/m
-  std::vector<double> breaks;      // breakpoints of the geometric part: 0 < b_J < ... < Δ0
-  // Breakpoint p (p = 0 is m = 0): lower end of base panel p.
+struct KernelPanels {
+  double m1 = 0.0;  // upper end of the first panel [0, m1], 1/m
+  double q = 2.0;   // geometric ratio
   double lower(std::size_t p) const;
   double upper(std::size_t p) const { return lower(p + 1); }
-  // Number of base panels whose lower end is below m_cut.
+  // Number of panels whose lower end is below m_cut (0 if m_cut <= 0).
   std::size_t panels_below(double m_cut) const;
 };
 
-BasePanels make_base_panels(double radius_m, double equivalent_depth_m);
+KernelPanels make_kernel_panels(double equivalent_depth_m);
 
-// Nodes (m) and weights of refinement level k over the first `panels` base panels; `offsets`
-// receives, for every base panel p, the index of its first node (offsets.size() == panels + 1).
-void level_nodes(const BasePanels& base, int level, std::size_t panels, std::vector<double>& m,
-                 std::vector<double>& w, std::vector<std::size_t>& offsets);
+// Kernel nodes of the first `panels` panels (kKernelOrder per panel).
+std::vector<double> kernel_nodes(const KernelPanels& k, std::size_t panels);
+
+// Product-integration weights for one (load radius a, distance r) over the first `panels`
+// panels: five arrays of panels·kKernelOrder weights for the Bessel factors
+//   J1(ma)J0(mr)/m, J1(ma)J1(mr)/m, J1(ma)J0(mr), J1(ma)J1(mr), J1(ma)J2(mr).
+struct RadialWeights {
+  std::size_t panels = 0;
+  std::vector<double> w0m, w1m, w0, w1, w2;
+};
+RadialWeights radial_weights(const KernelPanels& k, std::size_t panels, double a, double r);
 
 }  // namespace irme::response::detail
