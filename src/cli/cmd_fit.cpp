@@ -152,6 +152,7 @@ void run_fatigue(const FatigueCliOptions& o) {
                                                    : std::string("not reached"),
                b.fitted_cycles_to_half_stiffness);
   }
+  for (const auto& w : fit.warnings) fmt::print(stderr, "warning: {}\n", w);
   if (!fit.usable) {
     fmt::print(stderr, "error: the fatigue fit did not converge: {}; no output written\n", fit.message);
     irme::cli::set_exit_code(3);

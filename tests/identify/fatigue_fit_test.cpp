@@ -206,3 +206,70 @@ TEST(FatigueFit, MeasuredCrossingInterpolatesInLogCycles) {
 
 }  // namespace
 }  // namespace irme::identify
+
+namespace irme::identify {
+namespace {
+
+TEST(FatigueFit, WarnsWhenDamagedBeforeInitialCycle) {
+  materials::MasterCurve mc;
+  mc.delta = 2.301;
+  mc.alpha = 1.944;
+  mc.beta = -0.4012;
+  mc.gamma = 0.976841;
+  mc.aT = 1.282477;
+  mc.A = 9.6307;
+  mc.VTS = -3.5047;
+  materials::FatigueModel truth;
+  truth.A = 0.01;  // lives of a few hundred cycles
+  truth.beta = -4;
+  truth.gamma = -2;
+  truth.alpha0 = 0.1;
+  const auto data = synthetic_beams(mc, truth, {{20, 10, 300, 1}, {20, 10, 400, 1}}, 0.0, 3);
+  const auto fit = fit_fatigue(data, mc);
+  ASSERT_FALSE(fit.warnings.empty());
+  EXPECT_NE(fit.warnings[0].find("S1"), std::string::npos) << fit.warnings[0];
+  EXPECT_TRUE(fit.to_json()["warnings"].is_array());
+}
+
+// Robustness of the starts: 10 random fatigue models (A, β, α0 over a wide range; 2–3 strain
+// levels; 1 or 2 temperatures; 2 % noise; fixed seed) all converge and reproduce their lives.
+TEST(FatigueFit, RandomModelsAllConverge) {
+  std::mt19937 engine(99);
+  auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(engine); };
+  materials::MasterCurve mc;
+  mc.delta = 2.301;
+  mc.alpha = 1.944;
+  mc.beta = -0.4012;
+  mc.gamma = 0.976841;
+  mc.aT = 1.282477;
+  mc.A = 9.6307;
+  mc.VTS = -3.5047;
+  for (int k = 0; k < 10; ++k) {
+    materials::FatigueModel truth;
+    truth.A = std::exp(uniform(std::log(0.3), std::log(100.0)));
+    truth.beta = uniform(-6.0, -2.5);
+    truth.gamma = truth.beta / 2;
+    truth.alpha0 = uniform(-0.4, 1.2);
+    std::vector<materials::BeamTest> tests;
+    const std::vector<double> temps = k % 2 ? std::vector<double>{20.0} : std::vector<double>{15.0, 25.0};
+    for (double T : temps) {
+      for (double e : {150.0, 250.0, 450.0}) tests.push_back({T, 10.0, e, 1.0});
+    }
+    // Lives as in lab practice (4PB beams last 10^4 to 10^7 cycles): A scaled up if the shortest
+    // life would be under 20000 cycles (then the beam would lose stiffness before cycle 50 and
+    // the measured initial stiffness would be biased; see FatigueFit.WarnsWhenDamagedBeforeInitialCycle).
+    const double shortest = materials::cycles_to_stiffness_ratio(mc, truth, tests.back(), 0.5);
+    if (shortest < 2e4) truth.A *= 2e4 / shortest;
+    const auto data = synthetic_beams(mc, truth, tests, 0.02, 500 + k);
+    const auto fit = fit_fatigue(data, mc);
+    EXPECT_TRUE(fit.warnings.empty()) << "model " << k;
+    ASSERT_TRUE(fit.usable) << "model " << k << ": " << fit.message;
+    for (std::size_t b = 0; b < tests.size(); ++b) {
+      const double nf = materials::cycles_to_stiffness_ratio(mc, truth, tests[b], 0.5);
+      EXPECT_NEAR(fit.beams[b].fitted_cycles_to_half_stiffness / nf, 1.0, 0.05) << "model " << k << " beam " << b;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace irme::identify

@@ -286,3 +286,39 @@ TEST(MasterCurveFit, IterationLimitIsReportedNotThrown) {
 
 }  // namespace
 }  // namespace irme::identify
+
+namespace irme::identify {
+namespace {
+
+// Robustness of the starts and bounds: 24 random mixes (parameters over the range seen in
+// practice, 3–5 temperatures, 4 % noise, fixed seed) must all converge to the least-squares
+// optimum (checked by the Nelder–Mead cross-check) and reproduce their true moduli.
+TEST(MasterCurveFit, RandomMixesAllConverge) {
+  std::mt19937 engine(77);
+  auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(engine); };
+  const std::vector<std::vector<double>> temperature_sets = {
+      {10, 20, 30}, {4.4, 21.1, 37.8}, {-10, 4.4, 21.1, 37.8, 54.4}, {5, 15, 25, 35}};
+  for (int k = 0; k < 24; ++k) {
+    materials::MasterCurve truth;
+    truth.delta = uniform(0.5, 2.5);
+    truth.alpha = uniform(1.5, 3.0);
+    truth.beta = uniform(-1.5, 0.5);
+    truth.gamma = uniform(0.35, 1.0);
+    truth.aT = uniform(0.8, 1.6);
+    truth.A = 9.6307;
+    truth.VTS = -3.5047;
+    const auto& temps = temperature_sets[k % temperature_sets.size()];
+    const auto sweep = synthetic_sweep(truth, temps, {25, 10, 5, 2, 1, 0.5, 0.2, 0.1}, 0.04, 1000 + k);
+    const auto fit = fit_master_curve(sweep);
+    ASSERT_TRUE(fit.usable) << "mix " << k << ": " << fit.message;
+    // 4 % noise on 24–40 points: the optimum's worst modulus error over the whole tested range
+    // (its edges included) is a few percent.
+    EXPECT_LT(max_relative_difference(fit.curve, truth, sweep), 0.08) << "mix " << k;
+    auto ssr = [&](const std::vector<double>& p) { return master_curve_ssr(with_params(fit.curve, p), sweep); };
+    const auto xn = nelder_mead(ssr, params_of(truth), 3000);
+    EXPECT_GE(ssr(xn), fit.statistics.ssr * (1 - 1e-6)) << "mix " << k;
+  }
+}
+
+}  // namespace
+}  // namespace irme::identify

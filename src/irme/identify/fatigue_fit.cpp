@@ -341,6 +341,15 @@ FatigueFitSummary fit_fatigue(const FatigueData& data, const materials::MasterCu
     offset += p.cycles.size();
     br.rmse = p.cycles.empty() ? kNaN : std::sqrt(ss / static_cast<double>(p.cycles.size()));
     br.fitted_cycles_to_half_stiffness = materials::cycles_to_stiffness_ratio(mc, s.fatigue, p.test, 0.5);
+    const double n_initial = std::min(o.initial_cycle, br.cycles.back());
+    br.model_ratio_at_initial_cycle =
+        materials::beam_response(mc, s.fatigue, p.test, std::vector<double>{n_initial}).front().stiffness_ratio;
+    if (br.model_ratio_at_initial_cycle < 0.98) {
+      s.warnings.push_back(fmt::format("specimen '{}': the fitted model has lost {:.1f} % of the stiffness by cycle {:g}, "
+                                       "so the measured initial stiffness (median up to that cycle) is biased; "
+                                       "consider a smaller --initial-cycle",
+                                       br.specimen, 100.0 * (1.0 - br.model_ratio_at_initial_cycle), n_initial));
+    }
     // Fitted curve from the first logged cycle to 3× the last, 60 points per beam.
     const double n0 = br.cycles.front(), n1 = 3.0 * br.cycles.back();
     for (int i = 0; i <= 60; ++i) br.curve_cycles.push_back(n0 * std::pow(n1 / n0, i / 60.0));
@@ -386,6 +395,7 @@ nlohmann::json FatigueFitSummary::to_json() const {
     e["initial_stiffness_MPa"] = b.initial_stiffness_MPa;
     e["model_initial_modulus_MPa"] = b.model_initial_modulus_MPa;
     e["points_used"] = b.points_used;
+    e["model_ratio_at_initial_cycle"] = num(b.model_ratio_at_initial_cycle);
     e["rmse"] = num(b.rmse);
     e["measured_cycles_to_half_stiffness"] =
         b.measured_cycles_to_half_stiffness ? json(*b.measured_cycles_to_half_stiffness) : json(nullptr);
@@ -393,6 +403,7 @@ nlohmann::json FatigueFitSummary::to_json() const {
     beams_json.push_back(e);
   }
   j["beams"] = beams_json;
+  j["warnings"] = warnings;
   return j;
 }
 

@@ -58,6 +58,7 @@ struct BeamFitResult {
   std::optional<double> measured_cycles_to_half_stiffness;  // nullopt if never below 0.5
   double fitted_cycles_to_half_stiffness = 0.0;
   // For plots: the measured ratios (all points) and the fitted curve.
+  double model_ratio_at_initial_cycle = 1.0;  // fitted E/Ei at options.initial_cycle
   std::vector<double> cycles, measured_ratio;
   std::vector<double> curve_cycles, curve_ratio;
 };
@@ -73,6 +74,10 @@ struct FatigueFitSummary {
   FitStatistics statistics;          // residuals in stiffness ratio; parameters A, beta, alpha0 [, gamma, delta, alpha1]
   std::vector<BeamFitResult> beams;
   FatigueFitOptions options;
+  // Diagnostics that do not make the fit unusable, e.g. a beam whose fitted model has lost more
+  // than 2 % of its stiffness by the initial cycle (the measured initial stiffness, and so every
+  // measured ratio of that beam, is then biased; consider a smaller --initial-cycle).
+  std::vector<std::string> warnings;
 
   // The "fit" block of the material file.
   nlohmann::json to_json() const;
