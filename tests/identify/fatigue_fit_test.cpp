@@ -192,6 +192,14 @@ TEST(FatigueFit, Alpha1OrDeltaNeedSeveralConditions) {
   o = {};
   o.initial_cycle = 5;  // first logged cycle is 10
   EXPECT_THROW(fit_fatigue(data, mc, o), InputError);
+  auto one_strain = data;
+  one_strain.beams.resize(3);  // B01–B03: 198–210 microstrain
+  try {
+    fit_fatigue(one_strain, mc);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("one strain level"), std::string::npos) << e.what();
+  }
   o = {};
   o.stiffness_ratio_cutoff = 1.5;
   EXPECT_THROW(fit_fatigue(data, mc, o), InputError);

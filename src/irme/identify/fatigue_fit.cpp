@@ -219,6 +219,18 @@ FatigueFitSummary fit_fatigue(const FatigueData& data, const materials::MasterCu
     throw InputError("--free", "delta cannot be identified: all beams have the same intact modulus (one temperature "
                                "and frequency); it needs beams at two or more conditions");
   }
+  {
+    double emin = 1e300, emax = 0;
+    for (const auto& b : data.beams) {
+      emin = std::min(emin, b.strain_microstrain);
+      emax = std::max(emax, b.strain_microstrain);
+    }
+    if (emax < 1.2 * emin) {  // replicates at one nominal level differ by a few percent
+      throw InputError(data.source, fmt::format("beta cannot be identified: all beams are at one strain level ({:g} to "
+                                                "{:g} microstrain); it needs beams at two or more strain levels",
+                                                emin, emax));
+    }
+  }
   if (n_used < static_cast<std::size_t>(layout.size) + 1) {
     throw InputError(data.source, fmt::format("too few points with stiffness ratio ≥ {}: {} (need at least {} for {} "
                                               "parameters)",

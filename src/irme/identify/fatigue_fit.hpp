@@ -84,8 +84,8 @@ struct FatigueFitSummary {
 };
 
 // Throws InputError for: no beam, a beam with no stiffness logged up to initial_cycle, too few
-// points above the cutoff for the parameters, α1 or δ freed without the conditions that
-// identify them, invalid options. Non-convergence is reported in the summary.
+// points above the cutoff for the parameters, all beams at one strain level (within 20 %; β is then not
+// identifiable), α1 or δ freed without the conditions that identify them, invalid options. Non-convergence is reported in the summary.
 FatigueFitSummary fit_fatigue(const FatigueData& data, const materials::MasterCurve& master_curve,
                               const FatigueFitOptions& options = {});
 
