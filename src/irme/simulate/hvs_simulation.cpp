@@ -1,6 +1,7 @@
 #include "irme/simulate/hvs_simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -155,7 +156,7 @@ response::Structure HvsSimulation::structure(const Conditions& c) const {
   return st;
 }
 
-State HvsSimulation::trial_step(const State& s, std::int64_t increment, HourRecord* rec) const {
+State HvsSimulation::trial_step(const State& s, std::int64_t increment, HourRecord* rec, double* response_seconds) const {
   const auto& t = project_.traffic;
   const auto& set = project_.settings;
   const auto& layers = project_.layers;
@@ -167,7 +168,10 @@ State HvsSimulation::trial_step(const State& s, std::int64_t increment, HourReco
 
   const Conditions c = conditions(s, time_h, th.wheel_load_N, t.speed_m_per_s);
   const auto& model = models_->traffic.at(th.wheel_load_N);
-  const auto resp = model.solve(structure(c));
+  const auto st = structure(c);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto resp = model.solve(st);
+  if (response_seconds) *response_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::size_t W = t.wander.size(), A = models_->asphalt_count;
 
   State next = s;
@@ -264,11 +268,16 @@ SimulationSummary HvsSimulation::run(const std::vector<Recorder*>& recorders, co
   const auto boundaries = record_boundaries(boundary_reps_, project_.measurements, options.extra_repetitions,
                                             options.regular_records);
   SimulationSummary summary;
+  const auto start = std::chrono::steady_clock::now();
+  auto& tm = summary.timings;
   State committed = initial_state();
   auto record_boundary = [&](std::int64_t k) {
     if (!boundaries.count(k)) return;
     for (double P : project_.measurements.loads_N) {
+      const auto t0 = std::chrono::steady_clock::now();
       const auto d = deflections(committed, k, P);
+      tm.measurement_response_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      ++tm.measurement_solves;
       for (double x : d.deflection_m)
         if (!std::isfinite(x)) throw std::runtime_error("non-finite deflection");
       for (auto* r : recorders) r->record_deflections(d);
@@ -279,7 +288,8 @@ SimulationSummary HvsSimulation::run(const std::vector<Recorder*>& recorders, co
     for (std::int64_t h = 0; h < N; ++h) {
       HourRecord rec;
       State trial = committed;
-      for (int j = 0; j < m; ++j) trial = trial_step(trial, h * m + j, j == 0 ? &rec : nullptr);
+      for (int j = 0; j < m; ++j) trial = trial_step(trial, h * m + j, j == 0 ? &rec : nullptr, &tm.traffic_response_s);
+      tm.traffic_solves += m;
       if (!finite_state(trial)) {
         summary.usable = false;
         summary.message = "hour " + std::to_string(h) + ": damage or traffic became non-finite or left [0, 1)";
@@ -306,6 +316,7 @@ SimulationSummary HvsSimulation::run(const std::vector<Recorder*>& recorders, co
     summary.message = "hour " + std::to_string(summary.hours_done) + ": " + e.what();
   }
   summary.final_state = committed;
+  tm.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }
 

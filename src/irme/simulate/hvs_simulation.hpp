@@ -90,11 +90,21 @@ struct RunOptions {
   std::function<void(std::int64_t, std::int64_t)> progress;
 };
 
+// Where the run time went (wall clock, s).
+struct SimulationTimings {
+  double total_s = 0.0;
+  double traffic_response_s = 0.0;      // layered-elastic solves for the damage strains
+  double measurement_response_s = 0.0;  // layered-elastic solves for the MDD deflections
+  std::int64_t traffic_solves = 0;
+  std::int64_t measurement_solves = 0;
+};
+
 struct SimulationSummary {
   bool usable = true;                    // false if the run stopped on a numerical failure
   std::string message;                   // why it stopped, naming the hour
   std::int64_t hours_done = 0;
   State final_state;
+  SimulationTimings timings;
 };
 
 class HvsSimulation {
@@ -115,7 +125,8 @@ class HvsSimulation {
 
   // Trial state after increment `increment` (0-based) from the committed `s`; fills `hour` (if
   // not null) with the start-of-increment conditions and strains. Pure: `s` is not changed.
-  State trial_step(const State& s, std::int64_t increment, HourRecord* hour) const;
+  // `response_seconds` (if not null) is incremented by the time spent in the response solve.
+  State trial_step(const State& s, std::int64_t increment, HourRecord* hour, double* response_seconds = nullptr) const;
 
   // MDD deflections (per depth, m, relative to the anchor) of a committed state at hour boundary
   // k under measurement load P (must be one of the project's measurement loads or a traffic load).

@@ -176,6 +176,11 @@ nlohmann::json summary_json(const HvsSimulation& sim, const SimulationSummary& s
   }
   j["deflections"] = defl;
   j["seconds"] = seconds;
+  j["timings"] = {{"simulation_s", s.timings.total_s},
+                  {"traffic_response_s", s.timings.traffic_response_s},
+                  {"traffic_solves", s.timings.traffic_solves},
+                  {"measurement_response_s", s.timings.measurement_response_s},
+                  {"measurement_solves", s.timings.measurement_solves}};
   j["seconds_per_hour"] = s.hours_done > 0 ? seconds / double(s.hours_done) : 0.0;
   return j;
 }
