@@ -1,6 +1,7 @@
 // irme modulus and irme fatigue-test, run as the user runs them. References: the seed paper's
 // Table 2 (E_ref) and the noise-free cycles_to_half_stiffness of tests/data/lab/*/parameters.json.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -34,7 +35,8 @@ class MaterialsCli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("irme_materials_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("irme_materials_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+            "_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

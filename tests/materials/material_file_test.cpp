@@ -7,6 +7,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "irme/core/error.hpp"
@@ -162,7 +164,7 @@ TEST(MaterialFile, StrictErrorsNameTheJsonPointer) {
 }
 
 TEST(MaterialFile, FileErrorsNameTheFileAndPointer) {
-  const auto dir = std::filesystem::temp_directory_path() / "irme_material_file_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("irme_material_file_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto path = dir / "bad.json";
   json j = parse_file(shipped("hvs-top-lift.json"));
