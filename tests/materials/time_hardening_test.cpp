@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -203,6 +204,29 @@ TEST(Beam, DamageDivergesInFiniteCyclesWhenMNpFallsWithStiffness) {
   EXPECT_TRUE(std::isinf(beam_damage_at_cycles(cond, fatigue_parameters(f), b, 1.001 * sup_cycles)));
   const double w = beam_damage_at_cycles(cond, fatigue_parameters(f), b, 0.5 * sup_cycles);
   EXPECT_NEAR(1e6 * quadrature_MN(m, f, b, w) / (0.5 * sup_cycles), 1.0, 1e-9);
+}
+
+TEST(Beam, InversionRoundTripsOverAWideParameterRange) {
+  // Damage at N cycles, fed back into MN(ω), returns N: a ∈ [0.22, 4.5], MNp0 over 12 decades,
+  // fatigue γ from −6 to +3 (both signs of c), 1 to 10^8 cycles. Diverged beams (γ > 0) are +∞.
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int finite = 0;
+  for (int i = 0; i < 3000; ++i) {
+    FatigueParameters<double> f{std::pow(10.0, -6.0 + 12.0 * u(rng)), -1.5 + 3.0 * u(rng), 0.0,
+                                -5.0 + 3.0 * u(rng), -6.0 + 9.0 * u(rng), -1.0 + 2.0 * u(rng)};
+    const BeamTest b{20.0, 10.0, 100.0 + 400.0 * u(rng), 1.0 + 4.0 * u(rng)};
+    const BeamCondition cond{0.0159, 1000.0 + 15000.0 * u(rng), 0.5 + 1.5 * u(rng)};
+    const double cycles = std::pow(10.0, 8.0 * u(rng));
+    const double w = beam_damage_at_cycles(cond, f, b, cycles, u(rng) < 0.5 ? 0.0 : u(rng));
+    if (std::isinf(w)) {
+      EXPECT_GT(f.gamma, 0.0);
+      continue;
+    }
+    ++finite;
+    EXPECT_NEAR(1e6 * beam_MN_at_damage(cond, f, b, w) / cycles, 1.0, 1e-10) << i;
+  }
+  EXPECT_GT(finite, 2000);
 }
 
 TEST(TimeHardening, SplittingABlockChangesNothingUnderConstantConditions) {
