@@ -73,7 +73,6 @@ void MasterCurveFitOptions::validate() const {
   if (!std::isfinite(reference_temperature_C) || reference_temperature_C <= -273.15) {
     throw InputError("--reference-temperature", fmt::format("must be above absolute zero, got {}", reference_temperature_C));
   }
-  // The viscosity must be defined (log10 log10 η finite and η > 10 cP) at the reference.
   if (max_iterations < 1) throw InputError("--max-iterations", fmt::format("must be at least 1, got {}", max_iterations));
   if (!(function_tolerance > 0) || !(gradient_tolerance > 0) || !(parameter_tolerance > 0)) {
     throw InputError("tolerances", "must be positive");
