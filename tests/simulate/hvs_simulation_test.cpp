@@ -104,6 +104,54 @@ TEST(HvsSimulation, SlipTableSlipsAt1Point6AndFullyAt2MESAL) {
   EXPECT_LT(c.modulus_MPa[2], bonded.modulus_MPa[2]);
 }
 
+TEST(HvsSimulation, CachedModelsStayAccurateOnADamagedSlippedStructure) {
+  // Moduli far from those the cached grids were laid out with, and a soft interface spring.
+  const HvsSimulation sim(project_of(short_doc()));
+  State s = sim.initial_state();
+  s.damage = {0.5, 0.7, 0.0, 0.0, 0.0};
+  s.esal = 1.9e6;  // k ≈ 1.8 MPa/mm: slipped, spring in the solve
+  s.repetitions = 220000;
+  HourRecord rec;
+  sim.trial_step(s, 40, &rec);  // a 100 kN hour
+  const auto st = sim.structure(rec.conditions);
+  ASSERT_EQ(st.layers[0].interface_below.type, response::InterfaceType::shear_spring);
+  const auto& w = sim.project().traffic.wander;
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    const std::vector<response::CircularLoad> loads{
+        response::CircularLoad::from_force_pressure(-0.1525 + w[k].offset_m, 0.0, 50e3, 690e3),
+        response::CircularLoad::from_force_pressure(+0.1525 + w[k].offset_m, 0.0, 50e3, 690e3)};
+    const auto r = response::solve(st, loads, {{0.1525, 0.0, 0.063, 1}, {0.1525, 0.0, 0.147, 2}});
+    EXPECT_NEAR(rec.strain_microstrain[0][k] / (r[0].principal_strain[2] * 1e6), 1.0, 1e-5) << k;
+    EXPECT_NEAR(rec.strain_microstrain[1][k] / (r[1].principal_strain[2] * 1e6), 1.0, 1e-5) << k;
+  }
+  EXPECT_EQ(rec.driving_layer[0], 0);  // slipped: own bottom
+  EXPECT_EQ(rec.driving_layer[1], 1);
+  // The MDD deflections agree with a one-shot solve too (relative to the 3 m anchor).
+  const auto d = sim.deflections(s, 40, 40e3);
+  const auto cm = sim.conditions(s, 40.0, 40e3, 0.5);
+  const std::vector<response::CircularLoad> mloads{response::CircularLoad::from_force_pressure(-0.1525, 0.0, 20e3, 690e3),
+                                                   response::CircularLoad::from_force_pressure(+0.1525, 0.0, 20e3, 690e3)};
+  const auto r = response::solve(sim.structure(cm), mloads, {{0, 0, 0.0, 0}, {0, 0, 0.421, 0}, {0, 0, 3.0, 0}});
+  EXPECT_NEAR(d.deflection_m[0] / (r[0].displacement_m[2] - r[2].displacement_m[2]), 1.0, 1e-5);
+  EXPECT_NEAR(d.deflection_m[3] / (r[1].displacement_m[2] - r[2].displacement_m[2]), 1.0, 1e-5);
+}
+
+TEST(HvsSimulation, FrictionlessLiftsAreDrivenByTheirOwnBottoms) {
+  auto d = short_doc();
+  d["layers"][0]["interface_below"] = "frictionless";
+  const HvsSimulation sim(project_of(d));
+  HourRecord rec;
+  sim.trial_step(sim.initial_state(), 0, &rec);
+  EXPECT_EQ(rec.driving_layer[0], 0);
+  EXPECT_EQ(rec.conditions.bond_degree[0], 0.0);
+  EXPECT_NE(rec.strain_microstrain[0][2], rec.strain_microstrain[1][2]);
+  // Slipped lifts give a smaller S, hence a softer base than bonded ones.
+  const HvsSimulation bonded(project_of(short_doc()));
+  HourRecord rb;
+  bonded.trial_step(bonded.initial_state(), 0, &rb);
+  EXPECT_LT(rec.conditions.modulus_MPa[2], rb.conditions.modulus_MPa[2]);
+}
+
 struct RunResult {
   MemoryRecorder rec;
   SimulationSummary summary;

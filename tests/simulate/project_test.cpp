@@ -136,5 +136,39 @@ TEST(Project, TemperatureFileMustCoverTheTest) {
   EXPECT_EQ(p.temperature.table_hours.size(), 2u);
 }
 
+TEST(Project, TrafficAndTemperatureFiles) {
+  const auto dir = std::filesystem::temp_directory_path() / "irme_project_files_test";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream f(dir / "traffic.csv");
+    f << "hour,repetitions,load_kN\n0,900,40\n1,0,40\n2,1100,100\n";
+    std::ofstream t(dir / "temps.csv");
+    t << "hour,depth_m,temperature_C\n0,0,20\n0,0.2,16\n2,0,24\n2,0.2,18\n";
+  }
+  auto d = example();
+  for (auto& l : d["layers"])
+    if (l.contains("material")) l["material"] = (kExample.parent_path() / l["material"].get<std::string>()).string();
+  d["traffic"].erase("phases");
+  d["traffic"]["file"] = "traffic.csv";
+  d["temperature"] = {{"file", "temps.csv"}};
+  const Project p = parse_project(d, dir);
+  ASSERT_EQ(p.hours(), 3u);
+  EXPECT_EQ(p.traffic.hours[0].repetitions, 900);
+  EXPECT_EQ(p.traffic.hours[1].repetitions, 0);
+  EXPECT_DOUBLE_EQ(p.traffic.hours[2].wheel_load_N, 100e3);
+  ASSERT_EQ(p.temperature.table_hours.size(), 2u);
+  EXPECT_EQ(p.temperature.table_profiles[1].back(), std::make_pair(0.2, 18.0));
+  {
+    std::ofstream f(dir / "traffic.csv");
+    f << "hour,repetitions,load_kN\n0,900,40\n2,1100,100\n";
+  }
+  try {
+    parse_project(d, dir);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("traffic.csv:3: column 'hour': expected hour 1"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace irme::simulate
