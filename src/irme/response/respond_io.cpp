@@ -145,8 +145,8 @@ EvaluationPoint parse_point(const json& p, const std::string& w, std::size_t n_l
   throw InputError(where + e.where(), msg);
 }
 
-json tensor_json(const SymmetricTensor& t) {
-  return {{"xx", t.xx}, {"yy", t.yy}, {"zz", t.zz}, {"xy", t.xy}, {"xz", t.xz}, {"yz", t.yz}};
+nlohmann::ordered_json tensor_json(const SymmetricTensor& t) {
+  return nlohmann::ordered_json{{"xx", t.xx}, {"yy", t.yy}, {"zz", t.zz}, {"xy", t.xy}, {"xz", t.xz}, {"yz", t.yz}};
 }
 
 }  // namespace
@@ -212,28 +212,30 @@ std::vector<std::vector<PointResponse>> solve_respond_input(const RespondInput& 
   return out;
 }
 
-json respond_results_to_json(const RespondCase& c, const std::vector<PointResponse>& r) {
-  json pts = json::array();
+nlohmann::ordered_json respond_results_to_json(const RespondCase& c, const std::vector<PointResponse>& r) {
+  using oj = nlohmann::ordered_json;
+  oj pts = oj::array();
   for (std::size_t p = 0; p < r.size(); ++p) {
     const auto& x = r[p];
-    pts.push_back({{"x", c.points[p].x_m},
+    pts.push_back(oj{{"x", c.points[p].x_m},
                    {"y", c.points[p].y_m},
                    {"z", c.points[p].z_m},
                    {"layer", x.layer},
-                   {"displacement", {{"x", x.displacement_m[0]}, {"y", x.displacement_m[1]}, {"z", x.displacement_m[2]}}},
+                   {"displacement", oj{{"x", x.displacement_m[0]}, {"y", x.displacement_m[1]}, {"z", x.displacement_m[2]}}},
                    {"stress", tensor_json(x.stress_Pa)},
                    {"strain", tensor_json(x.strain)},
                    {"principal_stress", x.principal_stress_Pa},
                    {"principal_strain", x.principal_strain}});
   }
-  return {{"points", pts}};
+  return oj{{"points", pts}};
 }
 
-json respond_output_json(const RespondInput& in, const std::vector<std::vector<PointResponse>>& results) {
+nlohmann::ordered_json respond_output_json(const RespondInput& in,
+                                           const std::vector<std::vector<PointResponse>>& results) {
   if (!in.batch) return respond_results_to_json(in.cases.at(0), results.at(0));
-  json cases = json::array();
+  nlohmann::ordered_json cases = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < in.cases.size(); ++i) cases.push_back(respond_results_to_json(in.cases[i], results[i]));
-  return {{"cases", cases}};
+  return nlohmann::ordered_json{{"cases", cases}};
 }
 
 const std::vector<std::string>& respond_csv_columns() {

@@ -46,10 +46,10 @@ std::vector<PointResponse> solve_respond_case(const RespondCase& c, const Solver
 std::vector<std::vector<PointResponse>> solve_respond_input(const RespondInput& in,
                                                             const SolverOptions& o = {});
 
-// {"points": [...]} for one case.
-nlohmann::json respond_results_to_json(const RespondCase& c, const std::vector<PointResponse>& r);
+// {"points": [...]} for one case (keys in the documented order).
+nlohmann::ordered_json respond_results_to_json(const RespondCase& c, const std::vector<PointResponse>& r);
 // The whole output: {"points": ...} or {"cases": [{"points": ...}, ...]}.
-nlohmann::json respond_output_json(const RespondInput& in,
+nlohmann::ordered_json respond_output_json(const RespondInput& in,
                                    const std::vector<std::vector<PointResponse>>& results);
 // CSV with a header row; columns in docs/respond-format.md (respond_csv_columns()).
 const std::vector<std::string>& respond_csv_columns();
