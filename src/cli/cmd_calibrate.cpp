@@ -44,6 +44,10 @@ void run_calibrate(const CalibrateOptions& o) {
   CalibrationOptions co;
   if (!o.parameters.empty()) co.parameters = o.parameters;
   co.max_iterations = o.max_iterations;
+  co.progress = [t0](int n, double rmse) {
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    fmt::print(stderr, "calibrate: simulation {}, rmse(log10) {:.5g}, {:.1f} s\n", n, rmse, sec);
+  };
   fmt::print(stderr, "calibrate: fitting {} parameter(s) to {} measured rows\n", co.parameters.size(), measured.size());
   const auto s = calibrate(doc, dir, measured, co);
   const Project p = parse_project(doc, dir);

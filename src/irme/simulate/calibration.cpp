@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <tuple>
@@ -95,6 +96,7 @@ struct Evaluator {
   std::vector<std::string> pointers;
   std::vector<bool> log_param;
   mutable int simulations = 0;
+  std::function<void(int, double)> progress;
 
   nlohmann::json with(const double* x) const {
     nlohmann::json d = document;
@@ -105,6 +107,16 @@ struct Evaluator {
 
   bool residuals(const double* x, double* r) const {
     ++simulations;
+    const bool ok = evaluate(x, r);
+    if (progress) {
+      double ssr = 0.0;
+      for (std::size_t i = 0; i < used.size() && ok; ++i) ssr += r[i] * r[i];
+      progress(simulations, ok ? std::sqrt(ssr / double(used.size())) : std::numeric_limits<double>::quiet_NaN());
+    }
+    return ok;
+  }
+
+  bool evaluate(const double* x, double* r) const {
     try {
       const auto d = with(x);
       const Project p = project_for_measurements(d, directory, *measured);
@@ -142,6 +154,7 @@ CalibrationSummary calibrate(const nlohmann::json& document, const std::filesyst
   ev.document = document;
   ev.directory = directory;
   ev.measured = &measured;
+  ev.progress = options.progress;
   CalibrationSummary s;
   std::vector<double> x;
   for (const auto& ptr : options.parameters) {

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ struct CalibrationOptions {
   int max_iterations = 50;
   double function_tolerance = 1e-10;
   double parameter_tolerance = 1e-8;
+  // Called after every simulation with its count and rmse_log10 (NaN if it failed); may be empty.
+  std::function<void(int, double)> progress;
 };
 
 struct CalibratedParameter {
