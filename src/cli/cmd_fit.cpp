@@ -179,8 +179,10 @@ void add_common(CLI::App* cmd, CommonOptions& o, const std::string& input_help) 
   cmd->add_option("--column", o.columns,
                   "NAME=HEADER: read canonical column NAME (e.g. modulus_Pa, frequency_Hz) from header HEADER; "
                   "repeatable")
+      ->allow_extra_args(false)
       ->take_all();
   cmd->add_option("--where", o.where, "HEADER=VALUE: use only rows whose HEADER cell equals VALUE; repeatable")
+      ->allow_extra_args(false)
       ->take_all();
   cmd->add_option("--max-iterations", o.max_iterations, "Levenberg-Marquardt iterations per start (default 200)");
 }
@@ -189,9 +191,8 @@ const irme::cli::CommandRegistrar registrar(40, [](CLI::App& app) {
   auto* fit = app.add_subcommand("fit", "Identify material parameters from 4PB laboratory tests (docs/identification.md).");
   fit->require_subcommand(1);
   fit->footer(
-      "Subcommands:\n"
-      "  master-curve  stiffness master curve (seed paper Eqs 1-3) from a frequency sweep\n"
-      "  fatigue       fatigue damage model (Eqs 4-6) from constant-strain beam fatigue tests\n"
+      "First the master curve (seed paper Eqs 1-3) from a frequency sweep, then the fatigue model\n"
+      "(Eqs 4-6) from constant-strain beam tests with that master curve.\n"
       "Exit status: 0 success, 2 bad input, 3 fit did not converge (nothing written).");
 
   auto mo = std::make_shared<MasterCurveCliOptions>();

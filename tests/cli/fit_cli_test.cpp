@@ -109,10 +109,10 @@ TEST_F(FitCli, MasterCurveThenFatigueOnTopLift) {
 }
 
 TEST_F(FitCli, RealBinderSweepWithColumnAndWhere) {
-  const auto r = run("fit master-curve " + kLab +
-                     "binder-sweep-tfhrc/tfhrc_ptf_binder_frequency_sweep.csv --column modulus_Pa=G_star_Pa "
-                     "--where 'lane=Lane 4' --where 'condition=recovered 0-Month, No Laboratory Aging' "
-                     "--where replicate=1 -o " +
+  // Repeatable options before the positional file must not swallow it.
+  const auto r = run("fit master-curve --column modulus_Pa=G_star_Pa --where 'lane=Lane 4' " + kLab +
+                     "binder-sweep-tfhrc/tfhrc_ptf_binder_frequency_sweep.csv "
+                     "--where 'condition=recovered 0-Month, No Laboratory Aging' --where replicate=1 -o " +
                      path("binder.json"));
   ASSERT_EQ(r.code, 0) << r.err;
   const auto m = json_of("binder.json");
