@@ -224,8 +224,8 @@ std::string deflection_plot(const Project& p, const std::vector<DeflectionRow>& 
     }
     panels.push_back(std::move(plot));
   }
-  const std::string title = (p.name.empty() ? std::string("HVS test") : p.name) +
-                            ": MDD deflections (C = calculated, M = measured, depth in mm)";
+  std::string title = "MDD deflections (C = calculated, M = measured, depth in mm)";
+  if (!p.name.empty() && p.name.size() <= 40) title = p.name + ": " + title;
   return report::render_svg_panels(panels, panels.size() > 1 ? 2 : 1, title);
 }
 
