@@ -100,6 +100,14 @@ TEST_F(FitCli, MasterCurveThenFatigueOnTopLift) {
   EXPECT_EQ(f["fit"]["covariance"]["parameters"], nlohmann::json({"A", "beta", "alpha0"}));
   EXPECT_NE(slurp(path("fatigue.svg")).find("<svg"), std::string::npos);
 
+  // γ freed: reported among the fitted parameters, no longer β/2.
+  r = run("fit fatigue " + kLab + "top-lift/fatigue.csv --material " + path("top.json") + " --free gamma -o " +
+          path("free.json"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto g = json_of("free.json");
+  EXPECT_EQ(g["fit"]["fitted"], nlohmann::json({"A", "beta", "alpha0", "gamma"}));
+  EXPECT_GT(g["fit"]["standard_errors"]["gamma"].get<double>(), 0);
+
   // -o may not be the --material input.
   const std::string before = slurp(path("top.json"));
   r = run("fit fatigue " + kLab + "top-lift/fatigue.csv --material " + path("top.json") + " -o " + path("top.json"));

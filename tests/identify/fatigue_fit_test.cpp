@@ -205,6 +205,29 @@ TEST(FatigueFit, Alpha1OrDeltaNeedSeveralConditions) {
   EXPECT_THROW(fit_fatigue(data, mc, o), InputError);
 }
 
+TEST(FatigueFit, TooFewPointsAboveTheCutoff) {
+  const auto mc = fit_master_curve(read_frequency_sweep(kLab + "top-lift/frequency_sweep.csv")).curve;
+  FatigueData d;
+  d.source = "few.csv";
+  for (double e : {200.0, 400.0}) {
+    FatigueBeam b;
+    b.specimen = "S" + std::to_string(int(e));
+    b.temperature_C = 20;
+    b.frequency_Hz = 10;
+    b.strain_microstrain = e;
+    b.cycles = {10, 1e5, 1e6};
+    b.stiffness_MPa = {9000, 2000, 1000};  // one point per beam above the 0.3 cutoff
+    b.location = "few.csv:2";
+    d.beams.push_back(b);
+  }
+  try {
+    fit_fatigue(d, mc);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("too few points"), std::string::npos) << e.what();
+  }
+}
+
 TEST(FatigueFit, MeasuredCrossingInterpolatesInLogCycles) {
   const auto n = measured_cycles_to_ratio({10, 100, 1000}, {1.0, 0.6, 0.4}, 0.5);
   ASSERT_TRUE(n.has_value());
