@@ -72,6 +72,9 @@ TEST(Project, SetOverridesAnyValue) {
   EXPECT_DOUBLE_EQ(p.layers[2].unbound.E0_Pa, 400e6);  // not JSON, taken as a string with a unit
   EXPECT_EQ(p.measurements.stations[0], "S4");
   EXPECT_THROW(apply_overrides(d, {"shift_factor=2"}), InputError);
+  apply_overrides(d, {"/layers/3/S_ref=1e9 N*mm"});
+  EXPECT_DOUBLE_EQ(parse_project(d, kExample.parent_path()).layers[3].unbound.S_ref_Nmm, 1e9);
+  EXPECT_DOUBLE_EQ(parse_project(d, kExample.parent_path()).layers[2].unbound.S_ref_Nmm, kDefaultSrefNmm);
 }
 
 TEST(Project, ErrorsNameTheField) {

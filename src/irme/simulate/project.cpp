@@ -20,7 +20,7 @@ using io::optional_quantity;
 using io::quantity;
 using io::quantity_value;
 
-const Dimension kNmm{1, 1, 0};  // N·m; converted to N·mm below
+const Dimension kNm{1, 1, 0};  // N·m (bending stiffness S); stored in N·mm
 
 std::filesystem::path resolve(const std::filesystem::path& directory, const std::string& name) {
   std::filesystem::path p(name);
@@ -98,7 +98,7 @@ LayerSpec parse_layer(const json& v, const std::string& where, bool last, const 
     check_keys(v, {"name", "type", "thickness", "poisson", "material", "interface_below"}, where);
     layer.kind = LayerKind::asphalt;
   } else if (type == "unbound") {
-    check_keys(v, {"name", "type", "thickness", "poisson", "E0", "stiffness_factor", "S_ref_Nmm",
+    check_keys(v, {"name", "type", "thickness", "poisson", "E0", "stiffness_factor", "S_ref", "S_ref_Nmm",
                    "load_exponent", "P_ref", "min_factor", "interface_below"},
                where);
     layer.kind = LayerKind::unbound;
@@ -146,7 +146,10 @@ LayerSpec parse_layer(const json& v, const std::string& where, bool last, const 
     u.stiffness_factor = optional_number(v, "stiffness_factor", where).value_or(0.0);
     if (u.stiffness_factor < 0.0)
       throw InputError(child_pointer(where, "stiffness_factor"), "must be >= 0, got " + io::format_number(u.stiffness_factor));
+    if (v.contains("S_ref") && v.contains("S_ref_Nmm"))
+      throw InputError(child_pointer(where, "S_ref"), "give S_ref (a quantity, SI N*m or with a unit) or S_ref_Nmm, not both");
     if (auto s = optional_number(v, "S_ref_Nmm", where)) u.S_ref_Nmm = positive(*s, child_pointer(where, "S_ref_Nmm"));
+    if (auto s = optional_quantity(v, "S_ref", kNm, where)) u.S_ref_Nmm = positive(*s, child_pointer(where, "S_ref")) * 1e3;
     u.load_exponent = optional_number(v, "load_exponent", where).value_or(0.0);
     if (auto p = optional_quantity(v, "P_ref", Dimension::force_N, where)) u.P_ref_N = positive(*p, child_pointer(where, "P_ref"));
     if (auto m = optional_number(v, "min_factor", where)) {
