@@ -2,6 +2,7 @@
 // a C++-generated round trip at several temperatures with α1 freed, and the input checks.
 #include "irme/identify/fatigue_fit.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -63,6 +64,45 @@ TEST_P(SharedBeams, FittedModelReproducesTrueCyclesToHalfStiffness) {
   EXPECT_NEAR(P[2].value, tf["alpha0"].get<double>(), std::max(4 * P[2].standard_error, 0.05));
   EXPECT_NEAR(P[0].value / tf["A"].get<double>(), 1.0, 0.15);
   EXPECT_GT(fit.statistics.r2, 0.98);
+
+  // First-order optimality, recomputed independently of the fit's internals: the SSR of the
+  // stiffness ratios (initial stiffness = median up to cycle 50, points ≥ 0.3) from
+  // materials::beam_response in double precision, and its central-difference gradient in
+  // (ln A, β, α0) with γ = β/2.
+  auto ssr = [&](double lnA, double beta, double alpha0) {
+    materials::FatigueModel m = fit.fatigue;
+    m.A = std::exp(lnA);
+    m.beta = beta;
+    m.gamma = beta / 2;
+    m.alpha0 = alpha0;
+    double sum = 0;
+    for (const auto& b : data.beams) {
+      std::vector<double> early;
+      for (std::size_t i = 0; i < b.cycles.size(); ++i)
+        if (b.cycles[i] <= 50) early.push_back(b.stiffness_MPa[i]);
+      std::sort(early.begin(), early.end());
+      const std::size_t n = early.size();
+      const double e0 = n % 2 ? early[n / 2] : 0.5 * (early[n / 2 - 1] + early[n / 2]);
+      const auto pts = materials::beam_response(mc.curve, m, {b.temperature_C, b.frequency_Hz, b.strain_microstrain, 1.0},
+                                                b.cycles);
+      for (std::size_t i = 0; i < b.cycles.size(); ++i) {
+        const double sr = b.stiffness_MPa[i] / e0;
+        if (sr >= 0.3) sum += (sr - pts[i].stiffness_ratio) * (sr - pts[i].stiffness_ratio);
+      }
+    }
+    return sum;
+  };
+  const double x0 = std::log(fit.fatigue.A), x1 = fit.fatigue.beta, x2 = fit.fatigue.alpha0;
+  EXPECT_NEAR(ssr(x0, x1, x2), fit.statistics.ssr, 1e-9);
+  const double h = 1e-5;
+  const double g0 = (ssr(x0 + h, x1, x2) - ssr(x0 - h, x1, x2)) / (2 * h);
+  const double g1 = (ssr(x0, x1 + h, x2) - ssr(x0, x1 - h, x2)) / (2 * h);
+  const double g2 = (ssr(x0, x1, x2 + h) - ssr(x0, x1, x2 - h)) / (2 * h);
+  // A unit step in any parameter changes the SSR by orders of magnitude more than this.
+  EXPECT_LT(std::abs(g0), 1e-5);
+  EXPECT_LT(std::abs(g1), 1e-5);
+  EXPECT_LT(std::abs(g2), 1e-5);
+  EXPECT_GT(ssr(x0, x1 + 0.05, x2), fit.statistics.ssr * 1.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(Lab, SharedBeams, ::testing::Values("top-lift", "bottom-lift"));
