@@ -202,7 +202,7 @@ std::string deflection_plot(const Project& p, const std::vector<DeflectionRow>& 
   std::vector<report::Plot> panels;
   for (const auto& [st, P] : keys) {
     report::Plot plot;
-    plot.title = "MDD station " + st + ", " + fmt_kN(P) + " kN";
+    plot.title = std::string(st.find(',') == std::string::npos ? "MDD station " : "MDD stations ") + st + ", " + fmt_kN(P) + " kN";
     plot.x_label = "repetitions";
     plot.y_label = "deflection (micrometres)";
     for (std::size_t d = 0; d < depths.size(); ++d) {
@@ -289,8 +289,13 @@ std::vector<io::OutputFile> simulation_outputs(const HvsSimulation& sim, const S
   files.push_back({"deflections.csv", deflections_csv(rows)});
   files.push_back({"summary.json", summary_json(sim, s, rec.hours, rows, seconds).dump(2) + "\n"});
   std::vector<DeflectionRow> first_station;  // every station has the same calculated values
+  std::string all;
+  for (const auto& st : p.measurements.stations) all += (all.empty() ? "" : ", ") + st;
   for (const auto& r : rows)
-    if (r.station == p.measurements.stations.front()) first_station.push_back(r);
+    if (r.station == p.measurements.stations.front()) {
+      first_station.push_back(r);
+      first_station.back().station = all;
+    }
   files.push_back({"deflections.svg", deflection_plot(p, first_station)});
   files.push_back({"moduli.svg", moduli_plot(p, rec.deflections)});
   files.push_back({"damage.svg", damage_plot(p, rec.hours)});
