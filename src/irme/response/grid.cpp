@@ -1,6 +1,8 @@
 // Wavenumber quadrature for the Hankel integrals; see irme/response/detail/grid.hpp.
 #include "irme/response/detail/grid.hpp"
 
+#include "irme/response/detail/bessel.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -131,33 +133,53 @@ RadialWeights radial_weights(const KernelPanels& k, std::size_t panels, double a
     const int pieces = std::max(1, static_cast<int>(std::ceil((hi - lo) * (r + a) / kTheta)));
     const double width = (hi - lo) / pieces;
     std::array<double, n> M0m{}, M1m{}, M0{}, M1{}, M2{};
+    constexpr int nf = kFineOrder;
     for (int s = 0; s < pieces; ++s) {
       const double half = 0.5 * width, mid = lo + (s + 0.5) * width;
-      for (int g = 0; g < kFineOrder; ++g) {
+      // Bessel factors at the piece's nodes, then their Legendre moments (loops over the nodes
+      // innermost so that they vectorise).
+      alignas(32) double b0[nf], b1[nf], b2[nf], b0m[nf], b1m[nf], t[nf], P0[nf], P1[nf];
+      for (int g = 0; g < nf; ++g) {
         const double m = mid + half * fx[g];
-        const double f = half * fw[g] * ::j1(m * a);
+        double j0a, j1a;
+        bessel_j01(m * a, j0a, j1a);
+        const double f = half * fw[g] * j1a;
         double j0 = 1.0, j1 = 0.0, j2 = 0.0;
         if (r > 0.0) {
           const double x = m * r;
-          j0 = ::j0(x);
-          j1 = ::j1(x);
+          bessel_j01(x, j0, j1);
           j2 = bessel_j2(x, j0, j1);
         }
-        const double b0 = f * j0, b1 = f * j1, b2 = f * j2, inv_m = 1.0 / m;
-        const double b0m = b0 * inv_m, b1m = b1 * inv_m;
-        const double t = (2.0 * m - lo - hi) / (hi - lo);
-        double p0 = 1.0, p1 = t;
-        for (int kk = 0; kk < n; ++kk) {
-          const double pk = kk == 0 ? p0 : p1;
-          M0m[kk] += b0m * pk;
-          M1m[kk] += b1m * pk;
-          M0[kk] += b0 * pk;
-          M1[kk] += b1 * pk;
-          M2[kk] += b2 * pk;
-          if (kk >= 1) {
-            const double p2 = ((2.0 * kk + 1.0) * t * p1 - kk * p0) / (kk + 1.0);
-            p0 = p1;
-            p1 = p2;
+        b0[g] = f * j0;
+        b1[g] = f * j1;
+        b2[g] = f * j2;
+        b0m[g] = b0[g] / m;
+        b1m[g] = b1[g] / m;
+        t[g] = (2.0 * m - lo - hi) / (hi - lo);
+        P0[g] = 1.0;
+        P1[g] = t[g];
+      }
+      for (int kk = 0; kk < n; ++kk) {
+        const double* P = kk == 0 ? P0 : P1;
+        double s0m = 0, s1m = 0, s0 = 0, s1 = 0, s2 = 0;
+        for (int g = 0; g < nf; ++g) {
+          s0m += b0m[g] * P[g];
+          s1m += b1m[g] * P[g];
+          s0 += b0[g] * P[g];
+          s1 += b1[g] * P[g];
+          s2 += b2[g] * P[g];
+        }
+        M0m[kk] += s0m;
+        M1m[kk] += s1m;
+        M0[kk] += s0;
+        M1[kk] += s1;
+        M2[kk] += s2;
+        if (kk >= 1) {
+          const double c1 = (2.0 * kk + 1.0) / (kk + 1.0), c0 = kk / (kk + 1.0);
+          for (int g = 0; g < nf; ++g) {
+            const double p2 = c1 * t[g] * P1[g] - c0 * P0[g];
+            P0[g] = P1[g];
+            P1[g] = p2;
           }
         }
       }
