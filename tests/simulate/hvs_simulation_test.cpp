@@ -5,7 +5,8 @@
 //  - the slip table takes the interface to "slipped" (k < 10 MPa/mm) at 1.6 MESAL and to bond
 //    degree 0 at 2 MESAL;
 //  - trends of the paper's Figs 6–11 (deflections grow, moduli fall, damage rises);
-//  - halving the increment moves the final damage and deflections little (numbers printed).
+//  - halving the increment moves the final damage and deflections little (numbers printed);
+//  - the full example shows the slip near 2 MESAL, the damage shape of Fig 11, growing deflections.
 #include "irme/simulate/hvs_simulation.hpp"
 
 #include <cmath>
@@ -14,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "irme/io/json_input.hpp"
+#include "irme/simulate/project.hpp"
 #include "irme/simulate/interface_slip.hpp"
 #include "irme/simulate/unbound.hpp"
 
@@ -213,6 +215,49 @@ TEST(HvsSimulation, TrendsOfFigs6To11) {
   // After slipping, each lift is driven by its own bottom.
   EXPECT_EQ(r.rec.hours.front().driving_layer[0], 1);
   EXPECT_EQ(r.rec.hours.back().driving_layer[0], 0);
+}
+
+TEST(HvsSimulation, ExampleShowsWhatThePaperShows) {
+  // The full example (2 500 hours, daily cycle) runs in a fraction of a second.
+  const auto ex = std::filesystem::path(IRME_SOURCE_DIR) / "examples/hvs-section/project.json";
+  const HvsSimulation sim(load_project(ex));
+  MemoryRecorder rec;
+  const auto summary = sim.run({&rec});
+  ASSERT_TRUE(summary.usable) << summary.message;
+  ASSERT_EQ(rec.hours.size(), 2500u);
+  // The slip table takes the interface to slipped (k < 10 MPa/mm) at 1.6 MESAL and to bond
+  // degree 0 at 2 MESAL, shortly after the load went to 100 kN (200 000 repetitions).
+  std::int64_t slipped = -1, unbonded = -1;
+  for (const auto& h : rec.hours) {
+    if (slipped < 0 && h.conditions.k_Pa_per_m[0] < 10e9) slipped = h.hour;
+    if (unbonded < 0 && h.conditions.bond_degree[0] == 0.0) unbonded = h.hour;
+  }
+  ASSERT_GE(slipped, 0);
+  const auto& hs = rec.hours[static_cast<std::size_t>(slipped)];
+  EXPECT_NEAR((hs.cumulative_esal - hs.esal) * 1e-6, 1.6, 0.05);
+  EXPECT_GT(hs.cumulative_repetitions, 200000.0);
+  const auto& hu = rec.hours[static_cast<std::size_t>(unbonded)];
+  EXPECT_NEAR((hu.cumulative_esal - hu.esal) * 1e-6, 2.0, 0.05);
+  EXPECT_LT(hu.cumulative_repetitions, 230000.0);
+  // Damage: little under 40 kN, then rising at a decreasing rate (Fig 11).
+  const auto& w = rec.hours;
+  EXPECT_LT(w[149].damage[1], 0.01);
+  const double d1 = w[999].damage[1] - w[499].damage[1], d2 = w[1499].damage[1] - w[999].damage[1],
+               d3 = w[2499].damage[1] - w[1999].damage[1];
+  EXPECT_GT(d1, d2);
+  EXPECT_GT(d2, d3);
+  EXPECT_GT(d3, 0.0);
+  // Surface deflections grow by more than 1.5× at both measurement loads (Figs 6–9).
+  const auto rows = deflection_rows(sim, rec.deflections, {}, true, sim.project().measurements.loads_N);
+  for (double P : {40e3, 100e3}) {
+    double first = NAN, last = NAN;
+    for (const auto& r : rows)
+      if (r.load_N == P && r.depth_m == 0.0 && r.station == "4") {
+        if (std::isnan(first)) first = r.deflection_m;
+        last = r.deflection_m;
+      }
+    EXPECT_GT(last / first, 1.5) << P;
+  }
 }
 
 TEST(HvsSimulation, InterpolatesRecordsBetweenHourBoundaries) {
