@@ -235,3 +235,27 @@ TEST(Validation, BadInputNamesTheField) {
 }
 
 }  // namespace
+
+namespace {
+
+// Points very close to the surface (interpolated below 1e-4·min(a, h1)) join continuously the
+// directly integrated ones just deeper and the exact surface values, and cost no more.
+TEST(NearSurface, ContinuousAcrossTheInterpolationDepth) {
+  const ReferenceCase rc = reference("C03_hvs_5layer_dual");
+  std::vector<r::EvaluationPoint> pts;
+  for (double y : {0.1525, 0.0, 0.3}) {
+    for (double z : {0.0, 1e-8, 5e-6, 7e-6, 1e-5}) pts.push_back({0.02, y, z, 0});
+  }
+  const auto res = r::solve(rc.structure, rc.loads, pts);
+  for (std::size_t i = 0; i < pts.size(); i += 5) {
+    for (std::size_t k = 1; k < 5; ++k) {
+      const double dz = pts[i + k].z_m;
+      // σ_zz at the surface is exact; nearby it may change by O(dz/a)·p only.
+      EXPECT_NEAR(res[i + k].stress_Pa.zz, res[i].stress_Pa.zz, 690e3 * 20.0 * dz / 0.096 + 1e-3);
+      EXPECT_NEAR(res[i + k].stress_Pa.xx, res[i].stress_Pa.xx, 1.2e6 * 50.0 * dz / 0.096 + 1e-3);
+      EXPECT_NEAR(res[i + k].displacement_m[2], res[i].displacement_m[2], 2e-4 * 10.0 * dz / 0.096 + 1e-12);
+    }
+  }
+}
+
+}  // namespace

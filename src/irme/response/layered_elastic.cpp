@@ -85,7 +85,8 @@ struct ResponseModel::Impl {
   double cutoff_C = 32.0;
 
   std::vector<Station> stations;
-  std::vector<std::size_t> point_station;
+  std::vector<std::array<std::size_t, 2>> point_station;  // two stations when interpolated
+  std::vector<double> point_lambda;                       // weight of the second station
   std::vector<std::size_t> station_need;  // kernel nodes each station needs
 
   detail::KernelPanels panels;
@@ -97,6 +98,7 @@ struct ResponseModel::Impl {
 
   struct Pair {
     std::size_t point = 0, load = 0, station = 0, radial = 0, nodes = 0;
+    int side = 0;  // which of the point's stations
     double r = 0.0, c = 1.0, s = 0.0;
   };
   std::vector<Pair> pairs;
@@ -127,6 +129,23 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
     z_top[i + 1] = z_bot[i];
   }
   std::map<std::pair<std::size_t, double>, std::size_t> station_of;
+  const auto station_for = [&](std::size_t layer, double z) {
+    auto it = station_of.find({layer, z});
+    if (it == station_of.end()) {
+      Station st;
+      st.layer = layer;
+      st.z = z;
+      st.surface = (z == 0.0 && layer == 0);
+      st.sigma_len = z - z_top[layer];
+      st.t_len = layer + 1 < n_layers ? z_bot[layer] - z : 0.0;
+      it = station_of.emplace(std::make_pair(layer, z), stations.size()).first;
+      stations.push_back(st);
+    }
+    return it->second;
+  };
+  double a_min = kHalfSpace;
+  for (const auto& l : loads) a_min = std::min(a_min, l.radius_m);
+  const double z_near = 1e-4 * std::min(a_min, n_layers > 1 ? thickness[0] : kHalfSpace);
   for (std::size_t p = 0; p < points.size(); ++p) {
     const auto& pt = points[p];
     const std::string w = "/points/" + std::to_string(p);
@@ -158,19 +177,17 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
                                      pt.layer));
       }
     }
-    const auto key = std::make_pair(chosen, z);
-    auto it = station_of.find(key);
-    if (it == station_of.end()) {
-      Station st;
-      st.layer = chosen;
-      st.z = z;
-      st.surface = (z == 0.0 && chosen == 0);
-      st.sigma_len = z - z_top[chosen];
-      st.t_len = chosen + 1 < n_layers ? z_bot[chosen] - z : 0.0;
-      it = station_of.emplace(key, stations.size()).first;
-      stations.push_back(st);
+    // Points in the top layer closer to the surface than z_near are interpolated linearly
+    // between the surface and z_near (error ~ (z/a)² ~ 1e-8; the direct integral would need
+    // wavenumbers up to C/z).
+    if (chosen == 0 && z > 0.0 && z < z_near) {
+      point_station.push_back({station_for(0, 0.0), station_for(0, z_near)});
+      point_lambda.push_back(z / z_near);
+    } else {
+      const std::size_t sid = station_for(chosen, z);
+      point_station.push_back({sid, sid});
+      point_lambda.push_back(0.0);
     }
-    point_station.push_back(it->second);
   }
 
   // Kernel panels on the structure's equivalent depth (2× margin for later moduli).
@@ -188,18 +205,21 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
   station_need.assign(stations.size(), 0);
   std::size_t max_panels = 0;
   for (std::size_t p = 0; p < points.size(); ++p) {
-    const Station& st = stations[point_station[p]];
+   for (int side = 0; side < (point_lambda[p] > 0.0 ? 2 : 1); ++side) {
+    const std::size_t sid = point_station[p][side];
+    const Station& st = stations[sid];
     double m_cut;
     if (st.surface) m_cut = n_layers > 1 ? cutoff_C / (2.0 * h1) : 0.0;
     else m_cut = cutoff_C / st.z;
     const std::size_t np = panels.panels_below(m_cut);
     max_panels = std::max(max_panels, np);
-    station_need[point_station[p]] = std::max(station_need[point_station[p]], np * detail::kKernelOrder);
+    station_need[sid] = std::max(station_need[sid], np * detail::kKernelOrder);
     for (std::size_t l = 0; l < loads.size(); ++l) {
       Pair pr;
       pr.point = p;
       pr.load = l;
-      pr.station = point_station[p];
+      pr.station = sid;
+      pr.side = side;
       const double dx = points[p].x_m - loads[l].x_m, dy = points[p].y_m - loads[l].y_m;
       pr.r = std::hypot(dx, dy);
       if (pr.r > 0.0) {
@@ -217,6 +237,7 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
       pr.nodes = np * detail::kKernelOrder;
       pairs.push_back(pr);
     }
+   }
   }
   radial.resize(radial_panels.size());
   for (const auto& [key, idx] : radial_of) {
@@ -300,7 +321,7 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) const {
   }
 
   std::vector<PointResponse> out(points.size());
-  std::vector<std::array<double, 9>> acc(points.size());  // ux uy uz sxx syy szz sxy sxz syz
+  std::vector<std::array<double, 9>> acc(2 * points.size());  // ux uy uz sxx syy szz sxy sxz syz
   for (auto& a : acc) a.fill(0.0);
   for (const Pair& pr : pairs) {
     const detail::RadialWeights& W = radial[pr.radial];
@@ -324,7 +345,7 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) const {
       sdiff += c.sdiff;
     }
     const double c2 = pr.c * pr.c - pr.s * pr.s, s2 = 2.0 * pr.c * pr.s;
-    auto& a = acc[pr.point];
+    auto& a = acc[2 * pr.point + pr.side];
     a[0] += ur * pr.c;
     a[1] += ur * pr.s;
     a[2] += uz;
@@ -336,9 +357,12 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) const {
     a[8] += srz * pr.s;
   }
   for (std::size_t p = 0; p < points.size(); ++p) {
-    const auto& a = acc[p];
+    std::array<double, 9> a = acc[2 * p];
+    if (const double lam = point_lambda[p]; lam > 0.0) {
+      for (int k = 0; k < 9; ++k) a[k] = (1.0 - lam) * a[k] + lam * acc[2 * p + 1][k];
+    }
     PointResponse& R = out[p];
-    const Station& st = stations[point_station[p]];
+    const Station& st = stations[point_station[p][0]];
     R.layer = static_cast<int>(st.layer) + 1;
     R.displacement_m = {a[0], a[1], a[2]};
     R.stress_Pa = {a[3], a[4], a[5], a[6], a[7], a[8]};
