@@ -96,6 +96,13 @@ TEST(Invariance, ResponseModelEqualsSolveAndFollowsNewModuli) {
   s.layers[3].poisson = 0.45;
   s.layers[0].interface_below = r::Interface::shear_spring(5e8);
   expect_same(model.solve(s), r::solve(s, rc.loads, rc.points), 1e-8, "new moduli");
+  // Much stiffer and much softer asphalt than at construction (hot to cold days).
+  for (double f : {20.0, 0.05, 3.0, 60.0}) {
+    r::Structure u = rc.structure;
+    u.layers[0].modulus_Pa *= f;
+    u.layers[1].modulus_Pa *= f;
+    expect_same(model.solve(u), r::solve(u, rc.loads, rc.points), 1e-7, "asphalt moduli x" + std::to_string(f));
+  }
   r::Structure t = s;
   t.layers[2].thickness_m += 0.01;
   EXPECT_THROW(model.solve(t), irme::InputError);

@@ -109,12 +109,21 @@ struct ResponseModel::Impl {
   mutable std::vector<KernelLayer> klayers;
   mutable std::vector<double> values;  // [(station * 6 + q) * N + node]
 
+  SolverOptions options;
+  double grid_heq = 0.0;  // equivalent depth the grid was laid out for
+
   void build(const Structure& s, const SolverOptions& o);
-  std::vector<PointResponse> run(const Structure& s) const;
+  std::vector<PointResponse> run(const Structure& s);
 };
 
 void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
   s.validate();
+  options = o;
+  stations.clear();
+  point_station.clear();
+  point_lambda.clear();
+  radial.clear();
+  pairs.clear();
   validate_loads(loads);
   n_layers = s.layers.size();
   thickness.clear();
@@ -191,7 +200,8 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
   }
 
   // Kernel panels on the structure's equivalent depth (2× margin for later moduli).
-  double H = 2.0 * equivalent_depth(s);
+  grid_heq = equivalent_depth(s);
+  double H = 2.0 * grid_heq;
   if (!(H > 0.0)) {
     H = kHalfSpace;
     for (const auto& l : loads) H = std::min(H, l.radius_m);
@@ -261,7 +271,7 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
   values.assign(stations.size() * 6 * N, 0.0);
 }
 
-std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) const {
+std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) {
   s.validate();
   if (s.layers.size() != n_layers) {
     throw InputError("/layers", fmt::format("ResponseModel was built for {} layers, got {}", n_layers,
@@ -274,6 +284,10 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) const {
                                    s.layers[i].thickness_m));
     }
   }
+  // The grid resolves kernels up to an equivalent depth of 2·grid_heq. Much stiffer upper
+  // layers than at construction (H_eq > 1.25·grid_heq, asphalt moduli about × 3) would make the
+  // first panel too wide: lay the grid out again for the new structure (what solve() does).
+  if (equivalent_depth(s) > 1.25 * grid_heq) build(s, options);
   const auto G_of = [](const Layer& L) { return L.modulus_Pa / (2.0 * (1.0 + L.poisson)); };
   const double Gref = G_of(s.layers[0]);
   klayers.resize(n_layers);

@@ -107,7 +107,10 @@ std::vector<PointResponse> solve(const Structure& structure, const std::vector<C
 // Cached geometry for the incremental-recursive loop: the layer thicknesses, the loads and the
 // points are fixed at construction; moduli, Poisson's ratios and interface conditions may change
 // at every call to solve(). Everything that depends on geometry only (wavenumber grid, Bessel
-// values, quadrature weights) is computed once. Not thread-safe for concurrent solve() calls on
+// values, quadrature weights) is computed once. The wavenumber grid is laid out on the
+// structure's equivalent depth; if later moduli raise it by more than 1.25× (upper layers about
+// three times stiffer than at construction), solve() lays the grid out again (~0.6 ms on the
+// seed section) so that accuracy is kept. Not thread-safe for concurrent solve() calls on
 // one object (scratch buffers are reused); use one object per thread.
 class ResponseModel {
  public:
