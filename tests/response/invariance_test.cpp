@@ -101,7 +101,9 @@ TEST(Invariance, ResponseModelEqualsSolveAndFollowsNewModuli) {
     r::Structure u = rc.structure;
     u.layers[0].modulus_Pa *= f;
     u.layers[1].modulus_Pa *= f;
-    expect_same(model.solve(u), r::solve(u, rc.loads, rc.points), 1e-7, "asphalt moduli x" + std::to_string(f));
+    // ×60 (360 GPa) reuses the grid laid out for ×20: still within the brief's 1e-6.
+    expect_same(model.solve(u), r::solve(u, rc.loads, rc.points), f > 50.0 ? 1e-6 : 1e-7,
+                "asphalt moduli x" + std::to_string(f));
   }
   r::Structure t = s;
   t.layers[2].thickness_m += 0.01;

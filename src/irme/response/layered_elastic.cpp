@@ -199,9 +199,9 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
     }
   }
 
-  // Kernel panels on the structure's equivalent depth (2× margin for later moduli).
+  // Kernel panels on the structure's equivalent depth (3× margin for later moduli).
   grid_heq = equivalent_depth(s);
-  double H = 2.0 * grid_heq;
+  double H = 3.0 * grid_heq;
   if (!(H > 0.0)) {
     H = kHalfSpace;
     for (const auto& l : loads) H = std::min(H, l.radius_m);
@@ -284,7 +284,7 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) {
                                    s.layers[i].thickness_m));
     }
   }
-  // The grid resolves kernels up to an equivalent depth of 2·grid_heq. Much stiffer upper
+  // The grid resolves kernels up to an equivalent depth of 3·grid_heq. Much stiffer upper
   // layers than at construction (H_eq > 1.25·grid_heq, asphalt moduli about × 3) would make the
   // first panel too wide: lay the grid out again for the new structure (what solve() does).
   if (equivalent_depth(s) > 1.25 * grid_heq) build(s, options);
