@@ -297,7 +297,9 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) {
     K.rho = Gref / G_of(L);
     K.nu = L.poisson;
     K.h = i + 1 < n_layers ? L.thickness_m : 0.0;
-    K.bonded = i + 1 == n_layers || L.interface_below.type == InterfaceType::bonded;
+    // An infinitely stiff spring is a bonded interface.
+    K.bonded = i + 1 == n_layers || L.interface_below.type == InterfaceType::bonded ||
+               !std::isfinite(L.interface_below.spring_stiffness_Pa_per_m);
     K.k_over_2Gref = L.interface_below.type == InterfaceType::shear_spring
                          ? L.interface_below.spring_stiffness_Pa_per_m / (2.0 * Gref)
                          : 0.0;
