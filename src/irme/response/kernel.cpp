@@ -24,6 +24,7 @@ inline Col apply_lower(const KernelLayer& L, double khat, const Col& v) {
 
 // Solves M·X = B for 4×4 M (row-major, destroyed) and 4×2 B (overwritten by X), partial pivoting.
 inline void solve4x2(double M[4][4], double B[4][2]) {
+  double inv_diag[4];
   for (int c = 0; c < 4; ++c) {
     int p = c;
     double best = std::fabs(M[c][c]);
@@ -37,6 +38,7 @@ inline void solve4x2(double M[4][4], double B[4][2]) {
       std::swap(B[c][1], B[p][1]);
     }
     const double inv = 1.0 / M[c][c];
+    inv_diag[c] = inv;
     for (int r = c + 1; r < 4; ++r) {
       const double f = M[r][c] * inv;
       if (f == 0.0) continue;
@@ -49,7 +51,7 @@ inline void solve4x2(double M[4][4], double B[4][2]) {
     for (int j = 0; j < 2; ++j) {
       double s = B[c][j];
       for (int k = c + 1; k < 4; ++k) s -= M[c][k] * B[k][j];
-      B[c][j] = s / M[c][c];
+      B[c][j] = s * inv_diag[c];
     }
   }
 }
@@ -74,6 +76,15 @@ void solve_kernel(double m, const std::vector<KernelLayer>& layers, const double
     const KernelLayer& L = layers[ii];
     const double r = L.rho, nu = L.nu, q = 1.0 - 2.0 * nu;
     const double e = exp_mh[ii], x = m * L.h;
+    double* RD = work.data() + 8 * ii;
+    if (e < 1e-20) {
+      // The layer is opaque at this wavenumber (e^{-mh} below 1e-20): no wave crosses it, R = D = 0
+      // to that relative precision, and the state at its top is that of its downgoing modes.
+      for (int k = 0; k < 8; ++k) RD[k] = 0.0;
+      W0 = {-r, -r, 1.0, 1.0};
+      W1 = {-2.0 * r * q, r, q, -2.0 * nu};
+      continue;
+    }
     const double khat = L.bonded ? 0.0 : L.k_over_2Gref / m;
     // Bottom of layer ii: downgoing modes (A^b) and upgoing modes (B^b).
     const Col Ab1 = {-r * e, -r * e, e, e};
@@ -93,7 +104,6 @@ void solve_kernel(double m, const std::vector<KernelLayer>& layers, const double
       B[k][1] = -b1[k];
     }
     solve4x2(M, B);
-    double* RD = work.data() + 8 * ii;
     RD[0] = B[0][0]; RD[1] = B[0][1]; RD[2] = B[1][0]; RD[3] = B[1][1];  // R
     RD[4] = B[2][0]; RD[5] = B[2][1]; RD[6] = B[3][0]; RD[7] = B[3][1];  // D
     // W at the top of layer ii: A^t + B^t·R.
