@@ -268,3 +268,28 @@ TEST(NearSurface, ContinuousAcrossTheInterpolationDepth) {
 }
 
 }  // namespace
+
+namespace {
+
+// Loads of different radii superpose: the response to both equals the sum of the responses to
+// each alone (displacements and stresses are linear in the loads).
+TEST(Superposition, LoadsOfDifferentRadii) {
+  const ReferenceCase rc = reference("C04_4layer_single");
+  const auto l1 = r::CircularLoad::from_force_radius(0.0, 0.0, 40e3, 0.12);
+  const auto l2 = r::CircularLoad::from_force_pressure(0.3, 0.2, 25e3, 900e3);
+  EXPECT_NEAR(l1.force_N(), 40e3, 1e-9);
+  EXPECT_NEAR(l2.force_N(), 25e3, 1e-9);
+  const auto both = r::solve(rc.structure, {l1, l2}, rc.points);
+  const auto a = r::solve(rc.structure, {l1}, rc.points);
+  const auto b = r::solve(rc.structure, {l2}, rc.points);
+  for (std::size_t i = 0; i < both.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(both[i].displacement_m[k], a[i].displacement_m[k] + b[i].displacement_m[k], 1e-15);
+    }
+    EXPECT_NEAR(both[i].stress_Pa.xx, a[i].stress_Pa.xx + b[i].stress_Pa.xx, 1e-6);
+    EXPECT_NEAR(both[i].stress_Pa.xy, a[i].stress_Pa.xy + b[i].stress_Pa.xy, 1e-6);
+    EXPECT_NEAR(both[i].stress_Pa.yz, a[i].stress_Pa.yz + b[i].stress_Pa.yz, 1e-6);
+  }
+}
+
+}  // namespace

@@ -321,8 +321,8 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) {
       if (st.surface) {
         v.U -= hs.U;  // ρ_0 = 1
         v.V -= hs.V;
-        v.S -= hs.S;
-        v.T -= hs.T;
+        v.S = 0.0;  // the boundary conditions S = −1, T = 0 hold exactly for both
+        v.T = 0.0;
         v.Sigma -= hs.Sigma;
         v.gp -= hs.gp;
       }
