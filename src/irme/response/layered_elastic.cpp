@@ -215,39 +215,39 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
   station_need.assign(stations.size(), 0);
   std::size_t max_panels = 0;
   for (std::size_t p = 0; p < points.size(); ++p) {
-   for (int side = 0; side < (point_lambda[p] > 0.0 ? 2 : 1); ++side) {
-    const std::size_t sid = point_station[p][side];
-    const Station& st = stations[sid];
-    double m_cut;
-    if (st.surface) m_cut = n_layers > 1 ? cutoff_C / (2.0 * h1) : 0.0;
-    else m_cut = cutoff_C / st.z;
-    const std::size_t np = panels.panels_below(m_cut);
-    max_panels = std::max(max_panels, np);
-    station_need[sid] = std::max(station_need[sid], np * detail::kKernelOrder);
-    for (std::size_t l = 0; l < loads.size(); ++l) {
-      Pair pr;
-      pr.point = p;
-      pr.load = l;
-      pr.station = sid;
-      pr.side = side;
-      const double dx = points[p].x_m - loads[l].x_m, dy = points[p].y_m - loads[l].y_m;
-      pr.r = std::hypot(dx, dy);
-      if (pr.r > 0.0) {
-        pr.c = dx / pr.r;
-        pr.s = dy / pr.r;
+    for (int side = 0; side < (point_lambda[p] > 0.0 ? 2 : 1); ++side) {
+      const std::size_t sid = point_station[p][side];
+      const Station& st = stations[sid];
+      double m_cut;
+      if (st.surface) m_cut = n_layers > 1 ? cutoff_C / (2.0 * h1) : 0.0;
+      else m_cut = cutoff_C / st.z;
+      const std::size_t np = panels.panels_below(m_cut);
+      max_panels = std::max(max_panels, np);
+      station_need[sid] = std::max(station_need[sid], np * detail::kKernelOrder);
+      for (std::size_t l = 0; l < loads.size(); ++l) {
+        Pair pr;
+        pr.point = p;
+        pr.load = l;
+        pr.station = sid;
+        pr.side = side;
+        const double dx = points[p].x_m - loads[l].x_m, dy = points[p].y_m - loads[l].y_m;
+        pr.r = std::hypot(dx, dy);
+        if (pr.r > 0.0) {
+          pr.c = dx / pr.r;
+          pr.s = dy / pr.r;
+        }
+        const auto key = std::make_pair(loads[l].radius_m, pr.r);
+        auto it = radial_of.find(key);
+        if (it == radial_of.end()) {
+          it = radial_of.emplace(key, radial_panels.size()).first;
+          radial_panels.push_back(0);
+        }
+        pr.radial = it->second;
+        radial_panels[pr.radial] = std::max(radial_panels[pr.radial], np);
+        pr.nodes = np * detail::kKernelOrder;
+        pairs.push_back(pr);
       }
-      const auto key = std::make_pair(loads[l].radius_m, pr.r);
-      auto it = radial_of.find(key);
-      if (it == radial_of.end()) {
-        it = radial_of.emplace(key, radial_panels.size()).first;
-        radial_panels.push_back(0);
-      }
-      pr.radial = it->second;
-      radial_panels[pr.radial] = std::max(radial_panels[pr.radial], np);
-      pr.nodes = np * detail::kKernelOrder;
-      pairs.push_back(pr);
     }
-   }
   }
   radial.resize(radial_panels.size());
   for (const auto& [key, idx] : radial_of) {
