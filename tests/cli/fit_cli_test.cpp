@@ -13,45 +13,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/cli_fixture.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
+using irme::test::slurp;
 const std::string kLab = std::string(IRME_TEST_DATA_DIR) + "/lab/";
 
-struct CliRun {
-  int code;
-  std::string out, err;
-};
-
-class FitCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("irme_fit_cli_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  static std::string slurp(const std::string& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
-
-  CliRun run(const std::string& args) const {
-    const std::string cmd = std::string("'") + IRME_CLI_PATH + "' " + args + " >'" + path("stdout") + "' 2>'" +
-                            path("stderr") + "'";
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(path("stdout")), slurp(path("stderr"))};
-  }
-  nlohmann::json json_of(const std::string& name) const { return nlohmann::json::parse(slurp(path(name))); }
-
-  fs::path dir_;
-};
+class FitCli : public irme::test::CliTest {};
 
 TEST_F(FitCli, MasterCurveThenFatigueOnTopLift) {
   auto r = run("fit master-curve " + kLab + "top-lift/frequency_sweep.csv -o " + path("top.json") + " --plot " +

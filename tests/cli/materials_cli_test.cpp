@@ -14,50 +14,21 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/cli_fixture.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
+using irme::test::CliRun;
+using irme::test::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class MaterialsCli : public ::testing::Test {
+class MaterialsCli : public irme::test::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("irme_materials_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-            "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  CliRun run(const std::string& args) {
-    const std::string cmd = std::string("'") + IRME_CLI_PATH + "' " + args + " >'" + (dir_ / "stdout").string() +
-                            "' 2>'" + (dir_ / "stderr").string() + "'";
-    const int raw = std::system(cmd.c_str());
-    CliRun r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(dir_ / "stdout");
-    r.err = slurp(dir_ / "stderr");
-    return r;
-  }
-
   static std::string material(const std::string& name) {
     return "'" + (fs::path(IRME_SOURCE_DIR) / "data" / "materials" / name).string() + "'";
   }
 
-  fs::path dir_;
 };
 
 std::vector<std::vector<double>> read_numbers(const fs::path& csv, std::string* header) {
@@ -79,26 +50,26 @@ std::vector<std::vector<double>> read_numbers(const fs::path& csv, std::string* 
 TEST_F(MaterialsCli, ModulusReproducesTable2) {
   // Table 2: E_ref = 9028 and 11168 MPa at 20 °C, 0.015 s (parameters rounded: 0.05 %).
   CliRun r = run("modulus " + material("hvs-top-lift.json") + " --temperature 20 --loading-time 0.015");
-  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NEAR(std::stod(r.out), 9028.0, 9028.0 * 5e-4);
   r = run("modulus " + material("hvs-bottom-lift.json") + " --temperature 20 --loading-time '15 ms'");
-  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NEAR(std::stod(r.out), 11168.0, 11168.0 * 5e-4);
 }
 
 TEST_F(MaterialsCli, ModulusFrequencyAndDamage) {
   // parameters.json: the top lift's intact modulus at 20 °C and 10 Hz (lt = 1/(2π·10) s).
   CliRun r = run("modulus " + material("hvs-top-lift.json") + " --temperature 20 --frequency 10");
-  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   const double Ei = std::stod(r.out);
   EXPECT_NEAR(Ei, 8937.552734928975, 1e-5);
   // Damage scales the log span above 10^δ: log10 E = δ + (1 − ω)(log10 Ei − δ).
   r = run("modulus " + material("hvs-top-lift.json") + " --temperature 20 --frequency '10 Hz' --damage 0.25");
-  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NEAR(std::log10(std::stod(r.out)), 2.301 + 0.75 * (std::log10(Ei) - 2.301), 1e-9);
   // Temperatures with units: 68 °F = 20 °C.
   r = run("modulus " + material("hvs-top-lift.json") + " --temperature '68 F' --frequency 10");
-  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NEAR(std::stod(r.out), Ei, 1e-5);
 }
 
@@ -115,12 +86,12 @@ TEST_F(MaterialsCli, ModulusRejectsBadOptions) {
                         Case{"--temperature 20", "--frequency", "--loading-time"},
                         Case{"--temperature -300 --frequency 10", "--temperature", "-300"}}) {
     const CliRun r = run("modulus " + m + " " + c.args);
-    EXPECT_EQ(r.status, 2) << c.args;
+    EXPECT_EQ(r.code, 2) << c.args;
     EXPECT_NE(r.err.find("error: " + c.where), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(c.value), std::string::npos) << r.err;
   }
   const CliRun r = run("modulus '" + (dir_ / "absent.json").string() + "' --temperature 20 --frequency 10");
-  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("absent.json"), std::string::npos) << r.err;
 }
 
@@ -133,7 +104,7 @@ TEST_F(MaterialsCli, FatigueTestReachesHalfStiffnessAtTheReferenceCycles) {
     const CliRun r = run("fatigue-test " + material("hvs-top-lift.json") + " --temperature 20 --frequency 10 --strain " +
                       std::to_string(beam["strain_microstrain"].get<int>()) + " --until-stiffness-ratio 0.5 -o '" +
                       out.string() + "'");
-    ASSERT_EQ(r.status, 0) << r.err;
+    ASSERT_EQ(r.code, 0) << r.err;
     std::string header;
     const auto rows = read_numbers(out, &header);
     EXPECT_EQ(header, "cycles,stiffness_MPa,stiffness_ratio,damage");
@@ -159,8 +130,8 @@ TEST_F(MaterialsCli, FatigueTestShiftFactorScalesCycles) {
   // ω depends on MN/φ only: φ = 3 triples the cycles to any ratio.
   const auto a = dir_ / "a.csv", b = dir_ / "b.csv";
   const std::string common = "fatigue-test " + material("hvs-bottom-lift.json") + " --temperature 15 --frequency 10 --strain 300";
-  ASSERT_EQ(run(common + " -o '" + a.string() + "'").status, 0);
-  ASSERT_EQ(run(common + " --shift-factor 3 -o '" + b.string() + "'").status, 0);
+  ASSERT_EQ(run(common + " -o '" + a.string() + "'").code, 0);
+  ASSERT_EQ(run(common + " --shift-factor 3 -o '" + b.string() + "'").code, 0);
   std::string h;
   const auto ra = read_numbers(a, &h), rb = read_numbers(b, &h);
   EXPECT_NEAR(rb.back()[0] / ra.back()[0], 3.0, 1e-9);
@@ -182,7 +153,7 @@ TEST_F(MaterialsCli, FatigueTestRejectsBadInputWithoutWritingAFile) {
                         Case{"--frequency 10 --strain 200 --until-stiffness-ratio 0.01", "--until-stiffness-ratio",
                              "0.01"}}) {
     const CliRun r = run(base + " " + c.args + " -o '" + out.string() + "'");
-    EXPECT_EQ(r.status, 2) << c.args;
+    EXPECT_EQ(r.code, 2) << c.args;
     EXPECT_NE(r.err.find("error: " + c.where), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(c.value), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out)) << c.args;
@@ -194,7 +165,7 @@ TEST_F(MaterialsCli, FatigueTestRejectsBadInputWithoutWritingAFile) {
   std::ofstream(fresh) << j.dump(1);
   CliRun r = run("fatigue-test '" + fresh.string() + "' --temperature 20 --frequency 10 --strain 200 -o '" +
               out.string() + "'");
-  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("no fatigue block"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("fresh.json"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
@@ -202,7 +173,7 @@ TEST_F(MaterialsCli, FatigueTestRejectsBadInputWithoutWritingAFile) {
   const std::string before = slurp(fresh);
   r = run("fatigue-test '" + fresh.string() + "' --temperature 20 --frequency 10 --strain 200 -o '" +
           fresh.string() + "'");
-  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.code, 2);
   EXPECT_EQ(slurp(fresh), before);
 }
 

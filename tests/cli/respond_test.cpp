@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/cli_fixture.hpp"
+
 #include "response/reference_cases.hpp"
 
 namespace {
@@ -22,36 +24,14 @@ using nlohmann::json;
 
 std::string fmt_mm(double metres) { return std::to_string(metres * 1e3) + " mm"; }
 
-struct CliRun {
-  int code;
-  std::string out, err;
-};
+using irme::test::slurp;
 
-class RespondCli : public ::testing::Test {
+class RespondCli : public irme::test::CliTest {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("irme_respond_cli_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    CliTest::SetUp();
     const json all = irme::test::load_reference_json();
     for (const auto& c : all.at("cases")) cases_[c.at("id").get<std::string>()] = c;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  static std::string slurp(const std::string& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
-  CliRun run(const std::string& args) const {
-    const std::string cmd = std::string("'") + IRME_CLI_PATH + "' " + args + " >'" + path("stdout") + "' 2>'" +
-                            path("stderr") + "'";
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(path("stdout")), slurp(path("stderr"))};
   }
 
   // Worst normalised error of a {"points": [...]} result against a reference case.
@@ -81,7 +61,6 @@ class RespondCli : public ::testing::Test {
     EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
   }
 
-  fs::path dir_;
   std::map<std::string, json> cases_;
 };
 

@@ -14,40 +14,16 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/cli_fixture.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 const std::string kShort = std::string(IRME_SOURCE_DIR) + "/tests/simulate/data/short-project.json";
 
-struct CliRun {
-  int code;
-  std::string err;
-};
+using irme::test::slurp;
 
-class SimulateCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("irme_simulate_cli_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  static std::string slurp(const std::string& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-  CliRun run(const std::string& args) const {
-    const std::string err = path("stderr.txt");
-    const std::string cmd = std::string(IRME_CLI_PATH) + " " + args + " 2> " + err;
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err)};
-  }
-  fs::path dir_;
-};
+class SimulateCli : public irme::test::CliTest {};
 
 TEST_F(SimulateCli, WritesAllOutputs) {
   const auto r = run("simulate " + kShort + " -o " + path("out"));

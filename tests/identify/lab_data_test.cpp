@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "irme/core/error.hpp"
+#include "support/error_message.hpp"
 
 namespace irme::identify {
 namespace {
@@ -22,14 +23,7 @@ FatigueData beams_of(const std::string& text, const LabCsvOptions& o = {}) {
   prepare_table(t, o);
   return fatigue_data_from_table(t);
 }
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string error_of(const std::function<void()>& f) { return irme::test::message_of(f); }
 
 TEST(LabData, CanonicalSweep) {
   const auto s = sweep_of("specimen,temperature_C,frequency_Hz,modulus_MPa\nA,10,15,13102.2\nA,20,0.1,2000\n");

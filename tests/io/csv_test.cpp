@@ -4,18 +4,12 @@
 #include <gtest/gtest.h>
 
 #include "irme/core/error.hpp"
+#include "support/error_message.hpp"
 
 namespace irme::io {
 namespace {
 
-std::string message_of(auto&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
+using irme::test::message_of;
 
 TEST(Csv, ParsesQuotedFieldsCrlfCommentsAndLineNumbers) {
   auto t = parse_csv("lane,condition,x\r\n# comment\r\n\"Lane 1\",\"a, \"\"b\"\"\",1.5\r\n\r\nL2,c,2e3\r\n", "f.csv");

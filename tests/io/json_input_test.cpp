@@ -7,19 +7,13 @@
 #include <gtest/gtest.h>
 
 #include "irme/core/error.hpp"
+#include "support/error_message.hpp"
 #include "irme/io/atomic_file.hpp"
 
 namespace irme::io {
 namespace {
 
-std::string message_of(auto&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
+using irme::test::message_of;
 
 TEST(JsonInput, QuantitiesAcceptNumbersAndUnitStrings) {
   auto j = json::parse(R"({"t": "63 mm", "E": 6e9, "k": "1 MPa/mm"})");
