@@ -193,7 +193,15 @@ std::string deflection_plot(const Project& p, const std::vector<DeflectionRow>& 
     if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
   };
   for (const auto& r : meas) add_key(r);
-  for (const auto& r : calc) add_key(r);
+  if (meas.empty())
+    for (const auto& r : calc) add_key(r);
+  // Calculated values are the same at every station (one MDD position): a panel whose station
+  // has no calculated rows of its own shows those of the first calculated station.
+  auto calc_station_for = [&](const std::string& st) {
+    for (const auto& r : calc)
+      if (r.station == st) return st;
+    return calc.empty() ? st : calc.front().station;
+  };
   std::vector<double> depths;
   for (const auto* v : {&calc, &meas})
     for (const auto& r : *v)
@@ -205,12 +213,13 @@ std::string deflection_plot(const Project& p, const std::vector<DeflectionRow>& 
     plot.title = std::string(st.find(',') == std::string::npos ? "MDD station " : "MDD stations ") + st + ", " + fmt_kN(P) + " kN";
     plot.x_label = "repetitions";
     plot.y_label = "deflection (micrometres)";
+    const std::string calc_st = calc_station_for(st);
     for (std::size_t d = 0; d < depths.size(); ++d) {
       const std::string dl = format_number(depths[d] * 1e3);
       report::Series c{"C" + dl, {}, {}, report::SeriesStyle::line, static_cast<int>(d)};
       report::Series m{"M" + dl, {}, {}, report::SeriesStyle::markers, static_cast<int>(d)};
       for (const auto& r : calc)
-        if (r.station == st && r.load_N == P && r.depth_m == depths[d]) {
+        if (r.station == calc_st && r.load_N == P && r.depth_m == depths[d]) {
           c.x.push_back(r.repetitions);
           c.y.push_back(r.deflection_m * 1e6);
         }
