@@ -41,3 +41,18 @@ if(IRME_BUILD_EXAMPLES)
   irme_warnings(irme_example_api)
   set_target_properties(irme_example_api PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()
+
+# Installation: headers, libraries, the irme CLI, and a CMake package so that another project can
+# find_package(irme) and link irme::irme (or one concern, e.g. irme::response).
+include(CMakePackageConfigHelpers)
+get_property(irme_module_targets GLOBAL PROPERTY IRME_MODULE_TARGETS)
+install(TARGETS ${irme_module_targets} irme_all EXPORT irmeTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS irme RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY src/irme DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT irmeTargets NAMESPACE irme:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/irme)
+configure_package_config_file(cmake/irmeConfig.cmake.in ${PROJECT_BINARY_DIR}/irmeConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/irme)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/irmeConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/irmeConfig.cmake ${PROJECT_BINARY_DIR}/irmeConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/irme)

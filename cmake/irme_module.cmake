@@ -1,3 +1,5 @@
+include(GNUInstallDirs)
+
 # irme_module(<folder> [DEPS target...])
 #
 # Builds the library for one concern of irme from src/irme/<folder>/*.cpp
@@ -21,13 +23,17 @@ function(irme_module folder)
   set(target irme_${folder})
   if(sources)
     add_library(${target} STATIC ${sources})
-    target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+    target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
     target_link_libraries(${target} PUBLIC ${ARG_DEPS})
     irme_warnings(${target})
   else()
     add_library(${target} INTERFACE)
-    target_include_directories(${target} INTERFACE ${PROJECT_SOURCE_DIR}/src)
+    target_include_directories(${target} INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
     target_link_libraries(${target} INTERFACE ${ARG_DEPS})
   endif()
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${folder})
   add_library(irme::${folder} ALIAS ${target})
+  set_property(GLOBAL APPEND PROPERTY IRME_MODULE_TARGETS ${target})
 endfunction()

@@ -26,3 +26,9 @@ foreach(folder core io report response materials identify simulate cli)
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endforeach()
 endforeach()
+
+# Packaging: an outside project finds the installed irme with find_package and builds against it.
+add_test(NAME packaging.find_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer-test -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(packaging.find_package PROPERTIES TIMEOUT 600)

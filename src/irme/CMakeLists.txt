@@ -11,6 +11,7 @@ irme_module(identify DEPS irme::materials irme::io irme::report Ceres::ceres Eig
 irme_module(simulate DEPS irme::response irme::materials irme::io irme::report irme::identify)
 
 add_library(irme_all INTERFACE)
+set_target_properties(irme_all PROPERTIES EXPORT_NAME irme)
 target_link_libraries(irme_all INTERFACE irme::core irme::io irme::report irme::response
                       irme::materials irme::identify irme::simulate)
 add_library(irme::irme ALIAS irme_all)
