@@ -58,3 +58,17 @@ TEST(SvgPlot, PanelsAreLaidOutInAGrid) {
 
 }  // namespace
 }  // namespace irme::report
+
+namespace irme::report {
+namespace {
+
+TEST(SvgPlot, OutputDependsOnlyOnTheInput) {
+  Plot p;
+  p.series.emplace_back("a", std::vector<double>{0, 1}, std::vector<double>{0, 1});
+  const std::string first = render_svg(p);
+  render_svg_panels({p, p}, 2);
+  EXPECT_EQ(render_svg(p), first);  // no hidden state between calls
+}
+
+}  // namespace
+}  // namespace irme::report

@@ -119,8 +119,8 @@ Axis make_axis(std::vector<double> values, bool log, double fixed_min, double fi
   return a;
 }
 
-// Renders one panel as an SVG group translated to (ox, oy).
-void render_panel(std::ostringstream& out, const Plot& p, double ox, double oy) {
+// Renders one panel as an SVG group translated to (ox, oy); clip_id is unique in the document.
+void render_panel(std::ostringstream& out, const Plot& p, double ox, double oy, int clip_id) {
   const double W = p.width_px, H = p.height_px;
   const double left = 78, right = 16, top = p.title.empty() ? 16 : 36, bottom = 56;
   const double pw = W - left - right, ph = H - top - bottom;
@@ -171,8 +171,6 @@ void render_panel(std::ostringstream& out, const Plot& p, double ox, double oy) 
       << esc(p.y_label) << "</text>\n";
 
   // Series, clipped to the plot area.
-  static int clip_counter = 0;
-  const int clip_id = ++clip_counter;
   out << "<clipPath id=\"c" << clip_id << "\"><rect x=\"" << num(left) << "\" y=\"" << num(top) << "\" width=\""
       << num(pw) << "\" height=\"" << num(ph) << "\"/></clipPath>\n<g clip-path=\"url(#c" << clip_id << ")\">\n";
   int next_color = 0;
@@ -270,7 +268,7 @@ std::string render_svg_panels(const std::vector<Plot>& panels, int columns, cons
   }
   for (int i = 0; i < n; ++i) {
     render_panel(out, panels[i], static_cast<double>((i % columns) * cell_w),
-                 static_cast<double>(head + (i / columns) * cell_h));
+                 static_cast<double>(head + (i / columns) * cell_h), i + 1);
   }
   out << "</svg>\n";
   return out.str();
