@@ -120,6 +120,14 @@ std::vector<double> kernel_nodes(const KernelPanels& k, std::size_t panels) {
   return m;
 }
 
+double radial_weight_nodes(const KernelPanels& k, std::size_t panels, double a, double r) {
+  double nodes = 0.0;
+  for (std::size_t p = 0; p < panels; ++p) {
+    nodes += kFineOrder * std::max(1.0, std::ceil((k.upper(p) - k.lower(p)) * (r + a) / kTheta));
+  }
+  return nodes;
+}
+
 RadialWeights radial_weights(const KernelPanels& k, std::size_t panels, double a, double r) {
   constexpr int n = kKernelOrder;
   RadialWeights W;

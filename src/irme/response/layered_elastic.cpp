@@ -25,6 +25,8 @@ using detail::LayerAmplitudes;
 namespace {
 
 constexpr double kInterfaceTolerance_m = 1e-9;
+// Bessel evaluation nodes allowed for one model (about 10 s of work).
+constexpr double kMaxBesselNodes = 1e8;
 
 // Dot product with four accumulators (lets the compiler vectorise without -ffast-math).
 inline double dot(const double* a, const double* b, std::size_t n) {
@@ -199,9 +201,13 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
     }
   }
 
-  // Kernel panels on the structure's equivalent depth (3× margin for later moduli).
+  // Kernel panels on the structure's equivalent depth (3× margin for later moduli). The first
+  // panel [0, β/H] must also resolve e^{-m·z} at the deepest station, so H is at least that
+  // depth: a thin structure over a half-space with points far below it would otherwise
+  // integrate e^{-m·z} with one panel of 12 nodes over many decay lengths (garbage results).
   grid_heq = equivalent_depth(s);
   double H = 3.0 * grid_heq;
+  for (const auto& st : stations) H = std::max(H, st.z);
   if (!(H > 0.0)) {
     H = kHalfSpace;
     for (const auto& l : loads) H = std::min(H, l.radius_m);
@@ -212,6 +218,7 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
   const double h1 = n_layers > 1 ? thickness[0] : kHalfSpace;
   std::map<std::pair<double, double>, std::size_t> radial_of;
   std::vector<std::size_t> radial_panels;
+  std::vector<std::array<std::size_t, 3>> radial_first;  // (point, load, station) needing the most panels
   station_need.assign(stations.size(), 0);
   std::size_t max_panels = 0;
   for (std::size_t p = 0; p < points.size(); ++p) {
@@ -241,12 +248,43 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
         if (it == radial_of.end()) {
           it = radial_of.emplace(key, radial_panels.size()).first;
           radial_panels.push_back(0);
+          radial_first.push_back({p, l, sid});
         }
         pr.radial = it->second;
+        if (np > radial_panels[pr.radial]) radial_first[pr.radial] = {p, l, sid};
         radial_panels[pr.radial] = std::max(radial_panels[pr.radial], np);
         pr.nodes = np * detail::kKernelOrder;
         pairs.push_back(pr);
       }
+    }
+  }
+  // Cost guard: the Bessel moments of one (a, r) need about 16·m_cut·(r + a)/(6π) nodes. A
+  // point micrometres deep (or under a top layer micrometres thin) metres from a load would
+  // take minutes or never finish; refuse it with the reason instead of hanging.
+  {
+    double total = 0.0, worst = 0.0;
+    std::size_t worst_idx = 0;
+    for (const auto& [key, idx] : radial_of) {
+      const double n = detail::radial_weight_nodes(panels, radial_panels[idx], key.first, key.second);
+      total += n;
+      if (!(n <= worst)) {
+        worst = n;
+        worst_idx = idx;
+      }
+    }
+    if (!(total <= kMaxBesselNodes)) {
+      const auto [p, l, sid] = radial_first[worst_idx];
+      const Station& st = stations[sid];
+      const std::string why =
+          st.surface ? fmt::format("a point at the surface (top layer {} m thick)", h1)
+                     : fmt::format("a point evaluated at depth {} m", st.z);
+      throw InputError("/points/" + std::to_string(p),
+                       fmt::format("too costly to evaluate: {} at {} m from load {} (radius {} m) needs "
+                                   "about {:.3g} Bessel evaluations (limit {:.3g}; the count grows like "
+                                   "distance/depth); give a deeper point, a thicker top layer or a "
+                                   "nearer load",
+                                   why, std::hypot(points[p].x_m - loads[l].x_m, points[p].y_m - loads[l].y_m),
+                                   l, loads[l].radius_m, total, kMaxBesselNodes));
     }
   }
   radial.resize(radial_panels.size());

@@ -5,7 +5,8 @@
 // J1(ma)·J_β(mr) (β = 0, 1, 2, optionally /m), that oscillates with frequency up to r + a.
 // They are integrated by product integration:
 //   * kernel panels, geometric in m: [0, m_1], [m_1, q·m_1], [q·m_1, q²·m_1], ... with
-//     m_1 = β/H (H the structure's Odemark equivalent depth) — every exponential e^{-m d} is
+//     m_1 = β/H (H the larger of 3× the structure's Odemark equivalent depth and the deepest
+//     evaluation depth, so that the first panel is narrow too) — every exponential e^{-m d} is
 //     resolved to ~1e-10 of its local size by a panel of ratio q, whatever d is; the kernel is
 //     solved at kKernelOrder Gauss–Legendre nodes per panel and interpolated (degree
 //     kKernelOrder − 1);
@@ -52,5 +53,9 @@ struct RadialWeights {
   std::vector<double> w0m, w1m, w0, w1, w2;
 };
 RadialWeights radial_weights(const KernelPanels& k, std::size_t panels, double a, double r);
+
+// The number of Bessel evaluation nodes radial_weights(k, panels, a, r) uses (a double, so that
+// an impossible request shows as a huge or infinite count rather than overflowing).
+double radial_weight_nodes(const KernelPanels& k, std::size_t panels, double a, double r);
 
 }  // namespace irme::response::detail

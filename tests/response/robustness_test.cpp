@@ -1,0 +1,78 @@
+// Response engine on degenerate-but-valid structures: results against Boussinesq's closed form
+// for points far deeper than the structure, and a refusal (not a hang) for points whose
+// wavenumber integrals are beyond any sensible cost.
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "irme/response/layered_elastic.hpp"
+#include "support/error_message.hpp"
+
+namespace {
+
+using namespace irme::response;
+using irme::test::message_of;
+
+constexpr double kE = 1e8, kNu = 0.4, kForce = 40e3, kPressure = 690e3;
+
+// Vertical displacement on the axis of a uniform circular load on a homogeneous half-space.
+double boussinesq_w(double z) {
+  const double a = std::sqrt(kForce / (std::numbers::pi * kPressure));
+  const double R = std::hypot(a, z);
+  return (1 + kNu) * kPressure * a / kE * (a / R + (1 - 2 * kNu) / a * (R - z));
+}
+
+std::vector<EvaluationPoint> axis_points(const std::vector<double>& depths) {
+  std::vector<EvaluationPoint> pts;
+  for (double z : depths) pts.push_back({0.0, 0.0, z, 0});
+  return pts;
+}
+
+const std::vector<double> kDepths = {0.01, 0.1, 0.5, 1.0, 3.0, 10.0, 100.0};
+
+// Before the fix a 1 µm top layer put the first wavenumber panel at [0, 2e4 1/m], so e^{-mz}
+// at z = 0.1 m was integrated with 12 nodes over 2000 decay lengths: w came out 3e-10 m
+// instead of 1.2e-3 m, and 0 deeper down.
+TEST(ResponseRobustness, ThinTopLayerOfTheSameMaterialIsTheHalfSpace) {
+  for (double h : {1e-3, 1e-6, 1e-9}) {
+    Structure s;
+    s.layers = {{h, kE, kNu}, {kHalfSpace, kE, kNu}};
+    const auto r = solve(s, {CircularLoad::from_force_pressure(0, 0, kForce, kPressure)}, axis_points(kDepths));
+    for (std::size_t i = 0; i < kDepths.size(); ++i) {
+      EXPECT_NEAR(r[i].displacement_m[2] / boussinesq_w(kDepths[i]), 1.0, 1e-8) << "h = " << h << ", z = " << kDepths[i];
+    }
+  }
+}
+
+// A homogeneous half-space laid its grid on the load radius: at z = 100 m (740 radii) the
+// displacement was 5.4 % too large.
+TEST(ResponseRobustness, HalfSpaceFarBelowTheLoad) {
+  Structure s;
+  s.layers = {{kHalfSpace, kE, kNu}};
+  const auto r = solve(s, {CircularLoad::from_force_pressure(0, 0, kForce, kPressure)}, axis_points(kDepths));
+  for (std::size_t i = 0; i < kDepths.size(); ++i) {
+    EXPECT_NEAR(r[i].displacement_m[2] / boussinesq_w(kDepths[i]), 1.0, 1e-8) << "z = " << kDepths[i];
+  }
+}
+
+// A surface point 1 m from a load under a top layer 1e-12 m thick needed ~1e13 Bessel
+// evaluations: the run never finished. It is now refused, naming the point.
+TEST(ResponseRobustness, HopelesslyCostlyPointIsRefusedNotHung) {
+  Structure s;
+  s.layers = {{1e-12, 3e9, 0.35}, {kHalfSpace, kE, kNu}};
+  const auto load = CircularLoad::from_force_pressure(0, 0, kForce, kPressure);
+  const std::string msg = message_of([&] { solve(s, {load}, {{0, 0, 0.1, 0}, {1.0, 0, 0.0, 0}}); });
+  EXPECT_NE(msg.find("/points/1: too costly to evaluate"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("at 1 m from load 0"), std::string::npos) << msg;
+
+  // A point micrometres deep 100 m from the load, under a normal top layer.
+  s.layers = {{0.15, 3e9, 0.35}, {kHalfSpace, kE, kNu}};
+  const std::string far = message_of([&] { solve(s, {load}, {{100.0, 0, 1e-5, 0}}); });
+  EXPECT_NE(far.find("/points/0: too costly to evaluate"), std::string::npos) << far;
+  // 10 µm deep and 1 m away is slow-ish but feasible, and still runs.
+  EXPECT_NO_THROW(solve(s, {load}, {{1.0, 0, 1e-5, 0}}));
+}
+
+}  // namespace
