@@ -1,6 +1,7 @@
 #include "irme/io/json_input.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -9,6 +10,8 @@
 namespace irme::io {
 
 json read_json_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path.string(), "is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), "cannot open file");
   std::stringstream buffer;
@@ -31,6 +34,29 @@ json read_json_file(const std::filesystem::path& path) {
     if (auto p = msg.find("parse error"); p != std::string::npos) msg = msg.substr(p);
     throw InputError(path.string() + ":" + std::to_string(line) + ":" + std::to_string(col),
                      "malformed JSON (" + msg + ")");
+  } catch (const json::out_of_range& e) {
+    // A number literal beyond the double range (1e400): the parser gives no offset, so locate
+    // the literal it names.
+    const std::string msg = e.what();
+    std::string where = path.string();
+    std::string literal;
+    if (auto a = msg.find('\''), b = msg.rfind('\''); a != std::string::npos && b > a) {
+      literal = msg.substr(a + 1, b - a - 1);
+      if (auto at = text.find(literal); !literal.empty() && at != std::string::npos) {
+        std::size_t line = 1, col = 1;
+        for (std::size_t i = 0; i < at; ++i) {
+          if (text[i] == '\n') {
+            ++line;
+            col = 1;
+          } else {
+            ++col;
+          }
+        }
+        where += ":" + std::to_string(line) + ":" + std::to_string(col);
+      }
+    }
+    throw InputError(where, literal.empty() ? "number out of range (" + msg + ")"
+                                            : "number " + literal + " is out of the range of a double (about 1.8e308)");
   }
 }
 

@@ -409,6 +409,8 @@ void apply_overrides(json& document, const std::vector<std::string>& assignments
       value = json::parse(text);
     } catch (const json::parse_error&) {
       value = text;
+    } catch (const json::out_of_range&) {
+      throw InputError("--set", "value for \"" + pointer + "\" is out of the range of a double: " + text);
     }
     try {
       document[json::json_pointer(pointer)] = value;

@@ -1,0 +1,47 @@
+// Bad and edge-case input through the `irme` binary: every failure is exit 2 with
+// "error: <where>: <what>" naming the field, option or file and the value; no crash, no hang,
+// no non-finite number in an output.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "support/cli_fixture.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSource = IRME_SOURCE_DIR;
+const std::string kShortProject = kSource + "/tests/simulate/data/short-project.json";
+const std::string kTopLift = kSource + "/data/materials/hvs-top-lift.json";
+
+class Robustness : public irme::test::CliTest {};
+
+
+TEST_F(Robustness, JsonNumberBeyondDoubleRangeIsExit2) {
+  write("in.json", R"({"layers": [{"modulus": 1e400, "poisson": 0.4}],
+ "loads": [{"force": 40000, "pressure": 690000}], "points": [{"z": 0.1}]})");
+  const auto r = run("respond " + path("in.json"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err, "error: " + path("in.json") + ":1:25: number 1e400 is out of the range of a double (about 1.8e308)\n");
+}
+
+TEST_F(Robustness, SetValueBeyondDoubleRangeIsExit2) {
+  const auto r = run("simulate " + kShortProject + " -q -o " + path("out") + " --set /shift_factor=1e400");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err, "error: --set: value for \"/shift_factor\" is out of the range of a double: 1e400\n");
+  EXPECT_FALSE(fs::exists(path("out")));
+}
+
+TEST_F(Robustness, DirectoryGivenAsInputIsExit2) {
+  fs::create_directories(path("d"));
+  for (const std::string& args : {"respond " + path("d"), "modulus " + path("d") + " --temperature 20 --frequency 10",
+                                 "fit master-curve " + path("d") + " -o " + path("m.json")}) {
+    const auto r = run(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+    EXPECT_EQ(r.err, "error: " + path("d") + ": is a directory, not a file\n") << args;
+  }
+}
+
+}  // namespace

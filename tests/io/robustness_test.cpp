@@ -1,0 +1,44 @@
+// Input files that are not what they claim: a number beyond the double range, a directory.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "irme/io/atomic_file.hpp"
+#include "irme/io/csv.hpp"
+#include "irme/io/json_input.hpp"
+#include "support/error_message.hpp"
+
+namespace irme::io {
+namespace {
+
+using irme::test::message_of;
+namespace fs = std::filesystem;
+
+fs::path scratch() {
+  const fs::path d = fs::temp_directory_path() / ("irme_io_robustness_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+// nlohmann throws out_of_range (not parse_error) for 1e400; it escaped as an internal error.
+TEST(IoRobustness, JsonNumberBeyondDoubleRangeIsAnInputErrorWithItsLocation) {
+  const fs::path d = scratch();
+  write_file_atomically(d / "big.json", "{\n  \"layers\": [{\"modulus\": 1e400}]\n}\n");
+  EXPECT_EQ(message_of([&] { read_json_file(d / "big.json"); }),
+            (d / "big.json").string() + ":2:26: number 1e400 is out of the range of a double (about 1.8e308)");
+  fs::remove_all(d);
+}
+
+// A directory opened as a file reads as empty: it was reported as malformed JSON or as an
+// empty CSV file.
+TEST(IoRobustness, DirectoryGivenAsAFileIsNamedAsSuch) {
+  const fs::path d = scratch();
+  EXPECT_EQ(message_of([&] { read_json_file(d); }), d.string() + ": is a directory, not a file");
+  EXPECT_EQ(message_of([&] { read_csv(d); }), d.string() + ": is a directory, not a file");
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace irme::io
