@@ -71,6 +71,13 @@ void run_fatigue_test(const FatigueTestOptions& o) {
                     std::pow(10.0, -cond.span), cond.intact_modulus_MPa));
   }
   const double n_end = m::cycles_to_stiffness_ratio(material.master_curve, fatigue, beam, ratio);
+  if (!(std::isfinite(n_end) && n_end > 0.0)) {
+    // Overflow (a vanishing strain) or underflow (an absurd one) of the fatigue law.
+    throw irme::InputError(
+        "--strain", fmt::format("the fatigue law gives {} cycles to stiffness ratio {} at {} microstrain, {} C and "
+                                "{} Hz: the strain (or shift factor) is outside any usable range",
+                                n_end, o.until_ratio, o.strain, T, f));
+  }
 
   // Grid: 10^(k/points_per_decade) cycles, k = 0, 1, ..., below n_end, then n_end itself.
   std::vector<double> cycles;

@@ -51,7 +51,15 @@ void run_modulus(const ModulusOptions& o) {
     throw irme::InputError("--frequency", "give the loading as --frequency HZ or --loading-time S");
   }
   const double w = damage_option(o.damage);
-  fmt::print("{}\n", irme::io::format_number(material.master_curve.modulus_MPa(T, lt, w)));
+  const double E = material.master_curve.modulus_MPa(T, lt, w);
+  if (!(std::isfinite(E) && E > 0.0)) {
+    // The material file's bounds keep the curve finite at its reference temperature; far from
+    // it (a temperature a hair above absolute zero) the viscosity may still overflow.
+    throw irme::InputError("--temperature", fmt::format("the master curve of {} gives no finite modulus at {} C "
+                                                        "and loading time {} s (got {})",
+                                                        o.material, T, lt, E));
+  }
+  fmt::print("{}\n", irme::io::format_number(E));
 }
 
 const irme::cli::CommandRegistrar registrar(20, [](CLI::App& app) {

@@ -44,4 +44,26 @@ TEST_F(Robustness, DirectoryGivenAsInputIsExit2) {
   }
 }
 
+// A vanishing strain gave "after inf cycles" and a last CSV row "inf,nan,nan,nan" (exit 0).
+TEST_F(Robustness, FatigueTestThatNeverEndsIsExit2AndWritesNothing) {
+  const auto r = run("fatigue-test " + kTopLift + " --temperature 20 --frequency 10 --strain 1e-300 -o " + path("b.csv"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err, "error: --strain: the fatigue law gives inf cycles to stiffness ratio 0.2 at 1e-300 microstrain, "
+                   "20 C and 10 Hz: the strain (or shift factor) is outside any usable range\n");
+  EXPECT_FALSE(fs::exists(path("b.csv")));
+}
+
+// delta = 400 made `irme modulus` print "inf" with exit 0.
+TEST_F(Robustness, MaterialWithOverflowingModulusIsExit2) {
+  auto m = nlohmann::json::parse(irme::test::slurp(kTopLift));
+  m["master_curve"]["delta"] = 400;
+  write("m.json", m.dump());
+  const auto r = run("modulus " + path("m.json") + " --temperature 20 --frequency 10");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err, "error: " + path("m.json") +
+                       ": /master_curve/alpha: delta + alpha (log10 of the largest modulus in MPa) must be <= 100, "
+                       "got 400.0 + 1.855\n");
+  EXPECT_EQ(r.out, "");
+}
+
 }  // namespace

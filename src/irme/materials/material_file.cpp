@@ -1,5 +1,7 @@
 #include "irme/materials/material_file.hpp"
 
+#include <cmath>
+
 #include "irme/core/error.hpp"
 #include "irme/io/json_input.hpp"
 
@@ -46,6 +48,22 @@ MasterCurve master_curve_from_json(const json& j, const std::string& where) {
       throw InputError(io::child_pointer(where, "temperature_scale"),
                        "expected \"K\" (kelvin) or \"R\" (Rankine), got \"" + scale + "\"");
     }
+  }
+  // Bounds that keep every modulus and viscosity a finite, positive double: log10 E (MPa)
+  // ranges over [delta, delta + alpha], and log10 log10 eta(T_ref) = A + VTS·log10 T_ref(K).
+  if (!(m.delta >= -100.0)) {
+    throw InputError(io::child_pointer(where, "delta"),
+                     "must be >= -100 (log10 of the smallest modulus in MPa), got " + number_text(m.delta));
+  }
+  if (!(m.delta + m.alpha <= 100.0)) {
+    throw InputError(io::child_pointer(where, "alpha"),
+                     "delta + alpha (log10 of the largest modulus in MPa) must be <= 100, got " +
+                         number_text(m.delta) + " + " + number_text(m.alpha));
+  }
+  if (const double v = m.A + m.VTS * std::log10(m.reference_temperature_C + 273.15); !(v <= 300.0)) {
+    throw InputError(io::child_pointer(where, "A"),
+                     "the viscosity at the reference temperature overflows: A + VTS*log10(T_ref in K) = " +
+                         number_text(v) + " must be <= 300 (log10 log10 of the viscosity in cP)");
   }
   if (auto it = j.find("loading_time"); it != j.end() && !it->is_null()) {
     const std::string lt = io::string_field(j, "loading_time", where);
