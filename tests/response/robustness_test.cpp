@@ -57,22 +57,19 @@ TEST(ResponseRobustness, HalfSpaceFarBelowTheLoad) {
   }
 }
 
-// A surface point 1 m from a load under a top layer 1e-12 m thick needed ~1e13 Bessel
-// evaluations: the run never finished. It is now refused, naming the point.
+// A surface point under a top layer 1e-12 m thick needed ~1e12 Bessel evaluations (the
+// wavenumber range scales like 1/h1): the run never finished. It is now refused, naming the
+// point. (The point is under the load, r < a, where no half-space split can help.)
 TEST(ResponseRobustness, HopelesslyCostlyPointIsRefusedNotHung) {
   Structure s;
   s.layers = {{1e-12, 3e9, 0.35}, {kHalfSpace, kE, kNu}};
   const auto load = CircularLoad::from_force_pressure(0, 0, kForce, kPressure);
-  const std::string msg = message_of([&] { solve(s, {load}, {{0, 0, 0.1, 0}, {1.0, 0, 0.0, 0}}); });
+  const std::string msg = message_of([&] { solve(s, {load}, {{0, 0, 0.1, 0}, {0, 0, 0.0, 0}}); });
   EXPECT_NE(msg.find("/points/1: too costly to evaluate"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("at 1 m from load 0"), std::string::npos) << msg;
-
-  // A point micrometres deep 100 m from the load, under a normal top layer.
-  s.layers = {{0.15, 3e9, 0.35}, {kHalfSpace, kE, kNu}};
-  const std::string far = message_of([&] { solve(s, {load}, {{100.0, 0, 1e-5, 0}}); });
-  EXPECT_NE(far.find("/points/0: too costly to evaluate"), std::string::npos) << far;
-  // 10 µm deep and 1 m away is slow-ish but feasible, and still runs.
-  EXPECT_NO_THROW(solve(s, {load}, {{1.0, 0, 1e-5, 0}}));
+  EXPECT_NE(msg.find("at 0 m from load 0"), std::string::npos) << msg;
+  // The same point under a top layer 1 mm thick is ordinary.
+  s.layers[0].thickness_m = 1e-3;
+  EXPECT_NO_THROW(solve(s, {load}, {{0, 0, 0.1, 0}, {0, 0, 0.0, 0}}));
 }
 
 }  // namespace

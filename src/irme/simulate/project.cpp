@@ -5,6 +5,8 @@
 #include <limits>
 #include <map>
 
+#include <fmt/core.h>
+
 #include "irme/core/error.hpp"
 #include "irme/io/csv.hpp"
 #include "irme/io/json_input.hpp"
@@ -263,17 +265,25 @@ Traffic parse_traffic(const json& v, const std::string& where, const std::filesy
   return t;
 }
 
+// Temperatures reach the master curve's viscosity, which is undefined at or below 0 K (the
+// error used to surface as "/layers/0/modulus: ... got nan").
+double above_absolute_zero(double T, const std::string& where, const std::string& what) {
+  if (!(T > -273.15)) throw InputError(where, what + " must be above absolute zero (-273.15 C), got " + fmt::format("{}", T));
+  return T;
+}
+
 TemperatureSpec parse_temperature(const json& v, const std::string& where, const std::filesystem::path& dir,
                                   std::vector<std::filesystem::path>& inputs) {
   TemperatureSpec s;
   if (v.is_number()) {
-    s.constant_C = v.get<double>();
+    s.constant_C = above_absolute_zero(v.get<double>(), where, "the temperature");
     return s;
   }
   check_keys(v, {"constant_C", "daily_cycle", "file"}, where);
   if (v.size() != 1) throw InputError(where, "give exactly one of constant_C, daily_cycle or file");
   if (v.contains("constant_C")) {
-    s.constant_C = io::number(v, "constant_C", where);
+    s.constant_C = above_absolute_zero(io::number(v, "constant_C", where), child_pointer(where, "constant_C"),
+                                       "the temperature");
   } else if (v.contains("daily_cycle")) {
     const std::string w = child_pointer(where, "daily_cycle");
     const auto& d = v["daily_cycle"];
@@ -283,6 +293,9 @@ TemperatureSpec parse_temperature(const json& v, const std::string& where, const
     s.amplitude_C = optional_number(d, "amplitude_C", w).value_or(0.0);
     s.peak_hour = optional_number(d, "peak_hour", w).value_or(15.0);
     if (auto z = optional_quantity(d, "damping_depth", Dimension::length_m, w)) s.damping_depth_m = positive(*z, child_pointer(w, "damping_depth"));
+    above_absolute_zero(s.mean_C - std::fabs(s.amplitude_C), child_pointer(w, "amplitude_C"),
+                        fmt::format("the coldest temperature of the cycle, mean_C - |amplitude_C| = {} - {},",
+                                    s.mean_C, std::fabs(s.amplitude_C)));
   } else {
     const std::string fw = child_pointer(where, "file");
     s.kind = TemperatureSpec::Kind::table;
@@ -298,7 +311,12 @@ TemperatureSpec parse_temperature(const json& v, const std::string& where, const
     for (std::size_t r = 0; r < table.rows.size(); ++r) {
       const double d = table.number(r, cd);
       if (d < 0.0) throw InputError(table.where(r), "column 'depth_m': must be >= 0, got " + table.cell(r, cd));
-      auto [it, fresh] = rows[table.number(r, ch)].emplace(d, table.number(r, ct));
+      const double T = table.number(r, ct);
+      if (!(T > -273.15)) {
+        throw InputError(table.where(r), "column 'temperature_C': must be above absolute zero (-273.15), got " +
+                                             table.cell(r, ct));
+      }
+      auto [it, fresh] = rows[table.number(r, ch)].emplace(d, T);
       if (!fresh) throw InputError(table.where(r), "duplicate hour and depth");
     }
     if (rows.empty()) throw InputError(fw, "temperature file has no rows: \"" + path.string() + "\"");

@@ -1,0 +1,49 @@
+// Project values that are well-formed JSON but physically impossible get an error naming their
+// own pointer (not a downstream one such as "/layers/0/modulus: ... got nan").
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "irme/io/json_input.hpp"
+#include "irme/simulate/project.hpp"
+#include "support/error_message.hpp"
+
+namespace irme::simulate {
+namespace {
+
+using irme::test::message_of;
+namespace fs = std::filesystem;
+
+const fs::path kExample = fs::path(IRME_SOURCE_DIR) / "examples/hvs-section/project.json";
+
+std::string error_with_temperature(const json& temperature) {
+  json doc = io::read_json_file(kExample);
+  doc["temperature"] = temperature;
+  return message_of([&] { parse_project(doc, kExample.parent_path()); });
+}
+
+TEST(ProjectRobustness, TemperaturesAtOrBelowAbsoluteZeroNameTheirField) {
+  EXPECT_EQ(error_with_temperature(-300.0),
+            "/temperature: the temperature must be above absolute zero (-273.15 C), got -300");
+  EXPECT_EQ(error_with_temperature({{"constant_C", -273.15}}),
+            "/temperature/constant_C: the temperature must be above absolute zero (-273.15 C), got -273.15");
+  EXPECT_EQ(error_with_temperature({{"daily_cycle", {{"mean_C", 20}, {"amplitude_C", -300}}}}),
+            "/temperature/daily_cycle/amplitude_C: the coldest temperature of the cycle, mean_C - |amplitude_C| = "
+            "20 - 300, must be above absolute zero (-273.15 C), got -280");
+  EXPECT_EQ(error_with_temperature(-30.0), "(no exception)");
+}
+
+TEST(ProjectRobustness, TemperatureTableBelowAbsoluteZeroNamesFileAndLine) {
+  const fs::path dir = fs::temp_directory_path() / ("irme_project_robustness_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "temps.csv") << "hour,depth_m,temperature_C\n0,0,20\n0,1,-300\n";
+  EXPECT_EQ(error_with_temperature({{"file", (dir / "temps.csv").string()}}),
+            (dir / "temps.csv").string() + ":3: column 'temperature_C': must be above absolute zero (-273.15), got -300");
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace irme::simulate
