@@ -32,7 +32,8 @@ void run_calibrate(const CalibrateOptions& o) {
   apply_overrides(doc, o.sets);
   auto dir = std::filesystem::path(o.project).parent_path();
   if (dir.empty()) dir = ".";
-  const auto measured = read_deflections_csv(o.measured);
+  std::vector<std::string> measured_locations;
+  const auto measured = read_deflections_csv(o.measured, &measured_locations);
   {
     const Project p = parse_project(doc, dir);  // validates, and lists the inputs
     auto inputs = p.input_files;
@@ -44,11 +45,14 @@ void run_calibrate(const CalibrateOptions& o) {
   CalibrationOptions co;
   if (!o.parameters.empty()) co.parameters = o.parameters;
   co.max_iterations = o.max_iterations;
-  co.progress = [t0](int n, double rmse) {
+  co.measured_locations = measured_locations;
+  // The header line waits for the first simulation, after calibrate() has checked the input, so
+  // that a bad input prints nothing but its "error: ..." line.
+  co.progress = [t0, n_parameters = co.parameters.size(), n_rows = measured.size()](int n, double rmse) {
+    if (n == 1) fmt::print(stderr, "calibrate: fitting {} parameter(s) to {} measured rows\n", n_parameters, n_rows);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     fmt::print(stderr, "calibrate: simulation {}, rmse(log10) {:.5g}, {:.1f} s\n", n, rmse, sec);
   };
-  fmt::print(stderr, "calibrate: fitting {} parameter(s) to {} measured rows\n", co.parameters.size(), measured.size());
   const auto s = calibrate(doc, dir, measured, co);
   const Project p = parse_project(doc, dir);
   std::vector<irme::io::OutputFile> files;

@@ -66,4 +66,20 @@ TEST_F(Robustness, MaterialWithOverflowingModulusIsExit2) {
   EXPECT_EQ(r.out, "");
 }
 
+// A measured row at the anchor depth was reported as "measured row 1", after a progress line;
+// now it names file:line and nothing precedes the error.
+TEST_F(Robustness, CalibrateMeasuredRowErrorsNameFileAndLine) {
+  write("mdd.csv", "repetitions,load_kN,station,depth_m,deflection_m\n# comment\n100000,40,4,0.063,2e-4\n"
+                   "100000,40,4,3,1e-4\n");
+  auto r = run("calibrate " + kShortProject + " --measured " + path("mdd.csv") + " -o " + path("out"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err, "error: " + path("mdd.csv") + ":4: column 'depth_m': 3 m is not above the anchor depth 3 m\n");
+  write("mdd.csv", "repetitions,load_kN,station,depth_m,deflection_m\n9e9,40,4,0.063,2e-4\n100000,40,4,0.147,1e-4\n");
+  r = run("calibrate " + kShortProject + " --measured " + path("mdd.csv") + " -o " + path("out"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err, "error: " + path("mdd.csv") +
+                       ":2: column 'repetitions': 9000000000 is beyond the end of the test (2500000 repetitions)\n");
+  EXPECT_FALSE(fs::exists(path("out")));
+}
+
 }  // namespace

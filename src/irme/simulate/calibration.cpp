@@ -21,7 +21,7 @@ using Key = std::tuple<double, double, double>;  // repetitions, load, depth
 }  // namespace
 
 Project project_for_measurements(const nlohmann::json& document, const std::filesystem::path& directory,
-                                 const std::vector<DeflectionRow>& measured) {
+                                 const std::vector<DeflectionRow>& measured, const std::vector<std::string>& locations) {
   Project p = parse_project(document, directory);
   auto& m = p.measurements;
   m.depths_m.clear();
@@ -36,13 +36,13 @@ Project project_for_measurements(const nlohmann::json& document, const std::file
   double total = 0.0;
   for (const auto& h : p.traffic.hours) total += double(h.repetitions);
   for (std::size_t i = 0; i < measured.size(); ++i) {
+    const std::string where = i < locations.size() ? locations[i] : "measured row " + std::to_string(i + 1);
     if (measured[i].repetitions > total)
-      throw InputError("measured row " + std::to_string(i + 1),
-                       "repetitions " + io::format_number(measured[i].repetitions) + " are beyond the end of the test (" +
-                           io::format_number(total) + ")");
+      throw InputError(where, "column 'repetitions': " + io::format_number(measured[i].repetitions) +
+                                  " is beyond the end of the test (" + io::format_number(total) + " repetitions)");
     if (measured[i].depth_m >= m.anchor_depth_m)
-      throw InputError("measured row " + std::to_string(i + 1),
-                       "depth " + io::format_number(measured[i].depth_m) + " m is not above the anchor");
+      throw InputError(where, "column 'depth_m': " + io::format_number(measured[i].depth_m) +
+                                  " m is not above the anchor depth " + io::format_number(m.anchor_depth_m) + " m");
   }
   return p;
 }
@@ -189,7 +189,7 @@ CalibrationSummary calibrate(const nlohmann::json& document, const std::filesyst
   if (s.n <= p) throw InputError("--measured", "need more positive measured deflections (" + std::to_string(s.n) +
                                                    ") than parameters (" + std::to_string(p) + ")");
   // Validate the starting point (bad input is an InputError, not a failed fit).
-  (void)project_for_measurements(ev.with(x.data()), directory, measured);
+  (void)project_for_measurements(ev.with(x.data()), directory, measured, options.measured_locations);
 
   ceres::NumericDiffOptions nd;
   nd.relative_step_size = 1e-4;

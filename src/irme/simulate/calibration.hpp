@@ -30,6 +30,9 @@ struct CalibrationOptions {
   double parameter_tolerance = 1e-8;
   // Called after every simulation with its count and rmse_log10 (NaN if it failed); may be empty.
   std::function<void(int, double)> progress;
+  // Where each measured row came from ("mdd.csv:17", see read_deflections_csv), for the input
+  // errors about a row; may be empty (the rows are then named "measured row <i>").
+  std::vector<std::string> measured_locations;
 };
 
 struct CalibratedParameter {
@@ -55,9 +58,11 @@ struct CalibrationSummary {
 
 // The project document with measurements matching the measured rows: depths, loads and stations
 // are those of the measured file (in order of first appearance), records at the measured
-// repetitions only. Throws InputError if a measured repetition count is beyond the test.
+// repetitions only. Throws InputError if a measured repetition count is beyond the test or a
+// depth is not above the anchor, named by `locations[i]` when given (else "measured row <i+1>").
 Project project_for_measurements(const nlohmann::json& document, const std::filesystem::path& directory,
-                                 const std::vector<DeflectionRow>& measured);
+                                 const std::vector<DeflectionRow>& measured,
+                                 const std::vector<std::string>& locations = {});
 
 // Calculated deflections at the measured rows for the document as it is.
 std::vector<DeflectionRow> calculate_at_measured(const nlohmann::json& document, const std::filesystem::path& directory,

@@ -90,7 +90,7 @@ std::string deflections_csv(const std::vector<DeflectionRow>& rows) {
   return out;
 }
 
-std::vector<DeflectionRow> read_deflections_csv(const std::filesystem::path& path) {
+std::vector<DeflectionRow> read_deflections_csv(const std::filesystem::path& path, std::vector<std::string>* locations) {
   const auto t = io::read_csv(path);
   const auto cr = t.require_column("repetitions"), cl = t.require_column("load_kN"), cs = t.require_column("station"),
              cd = t.require_column("depth_m"), cv = t.require_column("deflection_m");
@@ -102,6 +102,7 @@ std::vector<DeflectionRow> read_deflections_csv(const std::filesystem::path& pat
     d.station = t.cell(r, cs);
     d.depth_m = t.number(r, cd);
     d.deflection_m = t.number(r, cv);
+    if (locations) locations->push_back(t.where(r));
     if (d.repetitions < 0.0) throw InputError(t.where(r), "column 'repetitions': must be >= 0, got " + t.cell(r, cr));
     if (!(d.load_N > 0.0)) throw InputError(t.where(r), "column 'load_kN': must be > 0, got " + t.cell(r, cl));
     if (d.depth_m < 0.0) throw InputError(t.where(r), "column 'depth_m': must be >= 0, got " + t.cell(r, cd));

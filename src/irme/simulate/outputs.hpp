@@ -24,7 +24,9 @@ std::string deflections_csv(const std::vector<DeflectionRow>& rows);
 
 // Reads a deflections.csv / measured file (columns repetitions, load_kN, station, depth_m,
 // deflection_m; other columns are ignored). Errors name "file:line".
-std::vector<DeflectionRow> read_deflections_csv(const std::filesystem::path& path);
+// `locations`, if given, receives "file:line" of each row, for error messages.
+std::vector<DeflectionRow> read_deflections_csv(const std::filesystem::path& path,
+                                                std::vector<std::string>* locations = nullptr);
 
 // When each interface first has k below the "slipped" threshold: (hour, repetitions, ESAL), or
 // nothing if it never does.
