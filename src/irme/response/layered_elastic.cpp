@@ -7,12 +7,14 @@
 #include <map>
 #include <numbers>
 #include <string>
+#include <tuple>
 
 #include <Eigen/Eigenvalues>
 #include <fmt/core.h>
 
 #include "irme/core/error.hpp"
 #include "irme/response/detail/grid.hpp"
+#include "irme/response/detail/half_space.hpp"
 #include "irme/response/detail/kernel.hpp"
 #include "irme/response/detail/surface.hpp"
 
@@ -27,6 +29,9 @@ namespace {
 constexpr double kInterfaceTolerance_m = 1e-9;
 // Bessel evaluation nodes allowed for one model (about 10 s of work).
 constexpr double kMaxBesselNodes = 1e8;
+// Extra cut-off margin for the residual kernels of split pairs (cheap: their cut-off is
+// C/(2h1 - z), not C/z); brings them from ~1e-9 to ~1e-10 of the family scale.
+constexpr double kResidualMargin = 4.0;
 
 // Dot product with four accumulators (lets the compiler vectorise without -ffast-math).
 inline double dot(const double* a, const double* b, std::size_t n) {
@@ -74,6 +79,7 @@ struct Station {
   std::size_t layer = 0;  // 0-based
   double z = 0.0;         // depth used (snapped to the interface / surface)
   bool surface = false;   // z == 0 in layer 0: the homogeneous half-space is subtracted
+  bool residual = false;  // z > 0 in layer 0, the homogeneous half-space kernel subtracted
   double sigma_len = 0.0, t_len = 0.0;  // z − z_top, z_bottom − z (m)
 };
 
@@ -101,9 +107,11 @@ struct ResponseModel::Impl {
   struct Pair {
     std::size_t point = 0, load = 0, station = 0, radial = 0, nodes = 0;
     int side = 0;  // which of the point's stations
+    int half_space = -1;  // index into half_space_coef when the station is a residual one
     double r = 0.0, c = 1.0, s = 0.0;
   };
   std::vector<Pair> pairs;
+  std::vector<detail::HalfSpaceCoefficients> half_space_coef;
 
   // Scratch (solve() is const but reuses these; one object per thread).
   mutable std::vector<LayerAmplitudes> amps;
@@ -126,6 +134,7 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
   point_lambda.clear();
   radial.clear();
   pairs.clear();
+  half_space_coef.clear();
   validate_loads(loads);
   n_layers = s.layers.size();
   thickness.clear();
@@ -139,17 +148,18 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
     z_bot[i] = z_top[i] + thickness[i];
     z_top[i + 1] = z_bot[i];
   }
-  std::map<std::pair<std::size_t, double>, std::size_t> station_of;
-  const auto station_for = [&](std::size_t layer, double z) {
-    auto it = station_of.find({layer, z});
+  std::map<std::tuple<std::size_t, double, bool>, std::size_t> station_of;
+  const auto station_for = [&](std::size_t layer, double z, bool residual = false) {
+    auto it = station_of.find({layer, z, residual});
     if (it == station_of.end()) {
       Station st;
       st.layer = layer;
       st.z = z;
       st.surface = (z == 0.0 && layer == 0);
+      st.residual = residual;
       st.sigma_len = z - z_top[layer];
       st.t_len = layer + 1 < n_layers ? z_bot[layer] - z : 0.0;
-      it = station_of.emplace(std::make_pair(layer, z), stations.size()).first;
+      it = station_of.emplace(std::make_tuple(layer, z, residual), stations.size()).first;
       stations.push_back(st);
     }
     return it->second;
@@ -216,6 +226,7 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
 
   // Pairs; radial weight sets shared by every pair with the same (radius, distance).
   const double h1 = n_layers > 1 ? thickness[0] : kHalfSpace;
+  const double split_ratio = o.near_surface_split_ratio;
   std::map<std::pair<double, double>, std::size_t> radial_of;
   std::vector<std::size_t> radial_panels;
   std::vector<std::array<std::size_t, 3>> radial_first;  // (point, load, station) needing the most panels
@@ -223,19 +234,10 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
   std::size_t max_panels = 0;
   for (std::size_t p = 0; p < points.size(); ++p) {
     for (int side = 0; side < (point_lambda[p] > 0.0 ? 2 : 1); ++side) {
-      const std::size_t sid = point_station[p][side];
-      const Station& st = stations[sid];
-      double m_cut;
-      if (st.surface) m_cut = n_layers > 1 ? cutoff_C / (2.0 * h1) : 0.0;
-      else m_cut = cutoff_C / st.z;
-      const std::size_t np = panels.panels_below(m_cut);
-      max_panels = std::max(max_panels, np);
-      station_need[sid] = std::max(station_need[sid], np * detail::kKernelOrder);
       for (std::size_t l = 0; l < loads.size(); ++l) {
         Pair pr;
         pr.point = p;
         pr.load = l;
-        pr.station = sid;
         pr.side = side;
         const double dx = points[p].x_m - loads[l].x_m, dy = points[p].y_m - loads[l].y_m;
         pr.r = std::hypot(dx, dy);
@@ -243,6 +245,33 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
           pr.c = dx / pr.r;
           pr.s = dy / pr.r;
         }
+        std::size_t sid = point_station[p][side];
+        {
+          const Station& st = stations[sid];
+          const double a = loads[l].radius_m, r = pr.r, z = st.z;
+          // The split (see SolverOptions::near_surface_split_ratio): the homogeneous half-space
+          // field (detail/half_space.hpp) plus the layered-minus-half-space residual, whose
+          // kernel decays like e^{-m(2h1 - z)}. Only where the direct integral is costly (its
+          // Bessel moments need about 22·(r + a)/z nodes) and the point is far enough outside
+          // the loaded circle for the half-space quadrature.
+          if (st.layer == 0 && !st.surface && r > a && (r + a) > split_ratio * z &&
+              (r - a) * (r + a) >= detail::kMinSeparation * 2.0 * a * z &&
+              detail::half_space_nodes(a, r, z) <= detail::kMaxHalfSpaceNodes) {
+            sid = station_for(0, z, true);
+            pr.half_space = static_cast<int>(half_space_coef.size());
+            half_space_coef.push_back(detail::half_space_coefficients(a, r, z));
+          }
+        }
+        pr.station = sid;
+        const Station& st = stations[sid];
+        double m_cut;
+        if (st.surface) m_cut = n_layers > 1 ? cutoff_C / (2.0 * h1) : 0.0;
+        else if (st.residual) m_cut = n_layers > 1 ? (cutoff_C + kResidualMargin) / (2.0 * h1 - st.z) : 0.0;
+        else m_cut = cutoff_C / st.z;
+        const std::size_t np = panels.panels_below(m_cut);
+        max_panels = std::max(max_panels, np);
+        station_need.resize(stations.size(), 0);
+        station_need[sid] = std::max(station_need[sid], np * detail::kKernelOrder);
         const auto key = std::make_pair(loads[l].radius_m, pr.r);
         auto it = radial_of.find(key);
         if (it == radial_of.end()) {
@@ -354,7 +383,13 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) {
       if (j >= station_need[sid]) continue;
       const Station& st = stations[sid];
       const bool finite = st.layer + 1 < n_layers;
-      KernelValues v = detail::evaluate_modes(klayers[st.layer], amps[st.layer], finite, m * st.sigma_len,
+      LayerAmplitudes am = amps[st.layer];
+      if (st.residual) {
+        // Minus the homogeneous half-space of the top layer's material (d1 = −2ν, d2 = −1).
+        am.d1 += 2.0 * nu0;
+        am.d2 += 1.0;
+      }
+      KernelValues v = detail::evaluate_modes(klayers[st.layer], am, finite, m * st.sigma_len,
                                               es[sid * N + j], m * st.t_len, et[sid * N + j]);
       if (st.surface) {
         v.U -= hs.U;  // ρ_0 = 1
@@ -397,6 +432,16 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) {
       szz += c.szz;
       ssum += c.ssum;
       sdiff += c.sdiff;
+    } else if (pr.half_space >= 0) {
+      const detail::HalfSpaceCoefficients& h = half_space_coef[static_cast<std::size_t>(pr.half_space)];
+      const double p = ld.pressure_Pa, cE = p * (1.0 + nu0) / s.layers[0].modulus_Pa;
+      const double srr = p * (h.rr_a + q0 * h.rr_b), stt = p * (h.tt_a + q0 * h.tt_b);
+      uz += cE * (2.0 * (1.0 - nu0) * h.uz_a + h.uz_b);
+      ur += cE * (2.0 * (1.0 - nu0) * h.ur_a + h.ur_b + q0 * h.ur_c);
+      szz += p * h.zz;
+      srz += p * h.rz;
+      ssum += srr + stt;
+      sdiff += srr - stt;
     }
     const double c2 = pr.c * pr.c - pr.s * pr.s, s2 = 2.0 * pr.c * pr.s;
     auto& a = acc[2 * pr.point + pr.side];

@@ -95,6 +95,13 @@ struct SolverOptions {
   // Target relative accuracy of the wavenumber integrals. Default meets the brief's 1e-6 (bonded,
   // below surface) / 1e-5 (surface, frictionless, springs) against the converged references.
   double relative_tolerance = 1e-8;
+  // A point in the top layer at depth z and distance r > a from a load of radius a is evaluated
+  // as the homogeneous half-space field of the top layer's material (closed form in depth, a
+  // 16-node quadrature round the load) plus the layered-minus-half-space residual when
+  // (r + a)/z exceeds this ratio and (r² − a²)/(2az) >= 2. The direct Hankel integral costs in
+  // proportion to (r + a)/z; the split costs the same at any z. Results agree to ~1e-10 either
+  // way. +infinity disables the split (used by the tests).
+  double near_surface_split_ratio = 100.0;
 };
 
 // One-shot solve: validates the input (throws irme::InputError) and returns one response per
