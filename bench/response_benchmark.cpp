@@ -3,8 +3,11 @@
 //   BM_RespondHvsSection          one-shot solve() from the input structs to the results
 //   BM_RespondHvsSectionJson      the same from the JSON input text to the JSON output text
 //   BM_RespondHvsSectionNewModuli ResponseModel (geometry cached), new moduli every iteration
+//   BM_RespondNearSurfaceFar      solve() of one point 10 µm deep at 1 m or 10 m from the wheels
+//                                 (the cost used to grow like distance/depth)
 #include <fstream>
 #include <sstream>
+#include <vector>
 #include <stdexcept>
 #include <string>
 
@@ -64,5 +67,16 @@ void BM_RespondHvsSectionNewModuli(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RespondHvsSectionNewModuli)->Unit(benchmark::kMicrosecond);
+
+void BM_RespondNearSurfaceFar(benchmark::State& state) {
+  const RespondCase c = parse_respond_case(hvs_input(), "");
+  const double x = static_cast<double>(state.range(0));
+  const std::vector<EvaluationPoint> pts = {{x, 0.0, 1e-5, 0}};
+  for (auto _ : state) {
+    auto r = solve(c.structure, c.loads, pts);
+    benchmark::DoNotOptimize(r.data());
+  }
+}
+BENCHMARK(BM_RespondNearSurfaceFar)->Arg(1)->Arg(10)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
