@@ -72,4 +72,25 @@ TEST(ResponseRobustness, HopelesslyCostlyPointIsRefusedNotHung) {
   EXPECT_NO_THROW(solve(s, {load}, {{0, 0, 0.1, 0}, {0, 0, 0.0, 0}}));
 }
 
+// A 1e25 Pa "rigid" top layer on 1e8 Pa gave an upward surface displacement (-3.8e-9 m under a
+// downward load) and 1e308 Pa a non-finite result (exit 4). Ratios up to 1e12 stay accurate:
+// the surface deflection of a stiff plate falls like E1^(-1/3), ratio 2.154 per decade.
+TEST(ResponseRobustness, ModulusRatioBeyondResolutionIsRefused) {
+  const auto load = CircularLoad::from_force_pressure(0, 0, kForce, kPressure);
+  Structure s;
+  s.layers = {{0.1, 1e25, 0.35}, {kHalfSpace, kE, kNu}};
+  EXPECT_EQ(message_of([&] { solve(s, {load}, {{0, 0, 0.0, 0}}); }),
+            "/layers/0/modulus: the moduli of layers 0 (1e+25 Pa) and 1 (100000000 Pa) differ by a factor 1e+17, "
+            "more than the 1e+12 the solution can resolve");
+  s.layers = {{0.1, kE, kNu}, {kHalfSpace, 1e-5, kNu}};
+  EXPECT_NE(message_of([&] { solve(s, {load}, {{0, 0, 0.0, 0}}); }).find("/layers/0/modulus: "), std::string::npos);
+  std::vector<double> w;
+  for (double E1 : {1e19, 1e20}) {
+    s.layers = {{0.1, E1, 0.35}, {kHalfSpace, kE, kNu}};
+    w.push_back(solve(s, {load}, {{0, 0, 0.0, 0}})[0].displacement_m[2]);
+  }
+  EXPECT_GT(w[1], 0.0);
+  EXPECT_NEAR(w[0] / w[1], std::cbrt(10.0), 1e-3);
+}
+
 }  // namespace

@@ -15,6 +15,7 @@ std::string layer_field(std::size_t i, const char* field) {
   return "/layers/" + std::to_string(i) + "/" + field;
 }
 std::string num(double v) { return fmt::format("{}", v); }
+constexpr double kMaxModulusRatio = 1e12;
 }  // namespace
 
 void Structure::validate() const {
@@ -42,6 +43,20 @@ void Structure::validate() const {
                          "shear spring stiffness must be >= 0 (Pa/m), got " + num(k));
       }
     }
+  }
+  // Beyond a modulus ratio of about 1e15 the layer recursion loses every digit (a rigid top
+  // layer of 1e25 Pa on 1e8 Pa gave an upward surface displacement); 1e12 keeps a margin of
+  // three decades and is far beyond any pavement material (PCC on a soft subgrade is ~1e4).
+  std::size_t lo = 0, hi = 0;
+  for (std::size_t i = 1; i < layers.size(); ++i) {
+    if (layers[i].modulus_Pa < layers[lo].modulus_Pa) lo = i;
+    if (layers[i].modulus_Pa > layers[hi].modulus_Pa) hi = i;
+  }
+  if (const double ratio = layers[hi].modulus_Pa / layers[lo].modulus_Pa; !(ratio <= kMaxModulusRatio)) {
+    throw InputError(layer_field(hi, "modulus"),
+                     fmt::format("the moduli of layers {} ({} Pa) and {} ({} Pa) differ by a factor {:.3g}, more "
+                                 "than the {:.0e} the solution can resolve",
+                                 hi, layers[hi].modulus_Pa, lo, layers[lo].modulus_Pa, ratio, kMaxModulusRatio));
   }
 }
 
