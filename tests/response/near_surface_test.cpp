@@ -75,11 +75,12 @@ TEST(HalfSpaceField, MatchesTheHankelIntegralAtDepth) {
     r::Structure s;
     s.layers = {{r::kHalfSpace, E, nu, {}}};
     std::vector<r::EvaluationPoint> pts;
-    for (double x : {0.17, 0.2, 0.3, 0.6, 1.5}) {
+    for (double x : {0.0, 0.03, 0.1, 0.13, 0.17, 0.2, 0.3, 0.6, 1.5}) {
       for (double z : {1e-3, 5e-3, 0.02}) {
-        if ((x * x - a * a) / (2 * a * z) >= d::kMinSeparation) pts.push_back({x, 0.0, z, 0});
+        if (d::half_space_field_applies(a, x, z)) pts.push_back({x, 0.0, z, 0});
       }
     }
+    ASSERT_GE(pts.size(), 20u);
     const auto hankel = r::solve(s, {{0.0, 0.0, p, a}}, pts, direct());
     const double q = 1.0 - 2.0 * nu, cE = p * (1.0 + nu) / E;
     for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -108,6 +109,12 @@ TEST(NearSurface, SplitAgreesWithTheDirectIntegral) {
     std::vector<r::EvaluationPoint> pts;
     for (double x : {0.35, 0.6, 1.2}) {
       for (double z : {2e-4, 1e-3, 3e-3, 0.2 * h1}) pts.push_back({x, 0.05, z, 0});
+    }
+    // Under the loads (centre and off centre).
+    for (const auto& l : rc.loads) {
+      for (double dx : {0.0, 0.3 * l.radius_m, 0.8 * l.radius_m}) {
+        for (double z : {2e-4, 8e-4}) pts.push_back({l.x_m + dx, l.y_m, z, 0});
+      }
     }
     pts.push_back({0.02, 2.0, 1e-3, 0});
     const auto split = r::solve(rc.structure, rc.loads, pts);
@@ -153,14 +160,17 @@ TEST(NearSurface, IdenticalLayersGiveTheHalfSpaceField) {
   EXPECT_LE(ed[1], 3e-9);
 }
 
-// Just outside the loaded circle (r − a from 2z to 10 a), where the quadrature needs the most
+// Inside and just outside the loaded circle (|r − a| from 2z up), where the quadrature needs the most
 // nodes and the field changes fastest, the split still agrees with the direct integral.
 TEST(NearSurface, SplitAgreesNearTheLoadEdge) {
   const ReferenceCase rc = reference("C05_3layer_dual");
   const double a = rc.loads[0].radius_m, y0 = rc.loads[0].y_m;
   for (double z : {1e-4, 1e-3}) {
     std::vector<r::EvaluationPoint> pts;
-    for (double gap : {2.5 * z, 10.0 * z, 0.01 * a, 0.1 * a, a, 10.0 * a}) pts.push_back({0.0, y0 - a - gap, z, 0});
+    for (double gap : {-0.9 * a, -0.5 * a, -0.1 * a, -0.01 * a, -10.0 * z, -2.5 * z, 2.5 * z, 10.0 * z, 0.01 * a,
+                       0.1 * a, a, 10.0 * a}) {
+      pts.push_back({0.0, y0 - a - gap, z, 0});
+    }
     const auto split = r::solve(rc.structure, {rc.loads[0]}, pts);
     const auto ref = r::solve(rc.structure, {rc.loads[0]}, pts, direct());
     for (std::size_t i = 0; i < pts.size(); ++i) {

@@ -253,10 +253,9 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
           // field (detail/half_space.hpp) plus the layered-minus-half-space residual, whose
           // kernel decays like e^{-m(2h1 - z)}. Only where the direct integral is costly (its
           // Bessel moments need about 22·(r + a)/z nodes) and the point is far enough outside
-          // the loaded circle for the half-space quadrature.
-          if (st.layer == 0 && !st.surface && r > a && (r + a) > split_ratio * z &&
-              (r - a) * (r + a) >= detail::kMinSeparation * 2.0 * a * z &&
-              detail::half_space_nodes(a, r, z) <= detail::kMaxHalfSpaceNodes) {
+          // (or inside) the loaded circle's edge for the half-space quadrature.
+          if (st.layer == 0 && !st.surface && (r + a) > split_ratio * z &&
+              detail::half_space_field_applies(a, r, z)) {
             sid = station_for(0, z, true);
             pr.half_space = static_cast<int>(half_space_coef.size());
             half_space_coef.push_back(detail::half_space_coefficients(a, r, z));
