@@ -6,8 +6,10 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "irme/response/layered_elastic.hpp"
+#include "irme/response/respond_io.hpp"
 #include "support/error_message.hpp"
 
 namespace {
@@ -91,6 +93,24 @@ TEST(ResponseRobustness, ModulusRatioBeyondResolutionIsRefused) {
   }
   EXPECT_GT(w[1], 0.0);
   EXPECT_NEAR(w[0] / w[1], std::cbrt(10.0), 1e-3);
+}
+
+// `null` is "not given" for every key of the respond format, as it already was for x, y and the
+// required quantities: {"force", "pressure", "radius": null} was "got 3" of the two allowed,
+// and "thickness": null on the half-space and "layer": null were errors.
+TEST(ResponseRobustness, NullMeansNotGivenInTheRespondFormat) {
+  const auto j = nlohmann::json::parse(R"({"layers": [{"modulus": 1e8, "poisson": 0.4, "thickness": null,
+      "interface_below": null}], "loads": [{"force": 40000, "pressure": 690000, "radius": null, "x": null}],
+      "points": [{"z": 0.1, "layer": null}]})");
+  const RespondInput in = parse_respond_input(j);
+  ASSERT_EQ(in.cases.size(), 1u);
+  EXPECT_DOUBLE_EQ(in.cases[0].loads[0].pressure_Pa, 690000.0);
+  EXPECT_EQ(in.cases[0].points[0].layer, 0);
+  const auto bad = nlohmann::json::parse(R"({"layers": [{"modulus": 1e8, "poisson": 0.4}],
+      "loads": [{"force": 40000, "pressure": null, "radius": null}], "points": [{"z": 0.1}]})");
+  EXPECT_EQ(message_of([&] { parse_respond_input(bad); }),
+            "/loads/0: give exactly two of force, pressure and radius (got 1): "
+            "{\"force\":40000,\"pressure\":null,\"radius\":null}");
 }
 
 }  // namespace

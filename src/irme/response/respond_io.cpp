@@ -18,6 +18,13 @@ using io::child_pointer;
 
 namespace {
 
+// A key that is present with a non-null value; `null` means "not given", as for the optional
+// quantities (io::optional_quantity).
+bool given(const json& object, const char* key) {
+  const auto it = object.find(key);
+  return it != object.end() && !it->is_null();
+}
+
 const json& array_field(const json& obj, const char* key, const std::string& where) {
   const std::string field = child_pointer(where, key);
   auto it = obj.find(key);
@@ -63,12 +70,12 @@ Layer parse_layer(const json& L, const std::string& w, bool last) {
   io::check_keys(L, {"thickness", "modulus", "poisson", "interface_below"}, w);
   Layer layer;
   if (last) {
-    if (L.contains("thickness")) {
+    if (given(L, "thickness")) {
       throw InputError(child_pointer(w, "thickness"),
                        "the last layer is the half-space and has no thickness (got " +
                            L.at("thickness").dump() + "); add a layer below it");
     }
-    if (L.contains("interface_below")) {
+    if (given(L, "interface_below")) {
       throw InputError(child_pointer(w, "interface_below"),
                        "the last layer is the half-space and has no interface below it");
     }
@@ -85,7 +92,7 @@ Layer parse_layer(const json& L, const std::string& w, bool last) {
     throw InputError(child_pointer(w, "poisson"),
                      "Poisson's ratio must be in (0, 0.5], got " + show(layer.poisson));
   }
-  if (!last && L.contains("interface_below")) {
+  if (!last && given(L, "interface_below")) {
     layer.interface_below = parse_interface(L.at("interface_below"), child_pointer(w, "interface_below"));
   }
   return layer;
@@ -95,18 +102,18 @@ CircularLoad parse_load(const json& l, const std::string& w) {
   io::check_keys(l, {"x", "y", "force", "pressure", "radius"}, w);
   const double x = io::optional_quantity(l, "x", Dimension::length_m, w).value_or(0.0);
   const double y = io::optional_quantity(l, "y", Dimension::length_m, w).value_or(0.0);
-  const int given = int(l.contains("force")) + int(l.contains("pressure")) + int(l.contains("radius"));
-  if (given != 2) {
-    throw InputError(w, fmt::format("give exactly two of force, pressure and radius (got {}): {}", given,
+  const int count = int(given(l, "force")) + int(given(l, "pressure")) + int(given(l, "radius"));
+  if (count != 2) {
+    throw InputError(w, fmt::format("give exactly two of force, pressure and radius (got {}): {}", count,
                                     l.dump()));
   }
-  if (!l.contains("radius")) {
+  if (!given(l, "radius")) {
     return CircularLoad::from_force_pressure(
         x, y, positive_quantity(l, "force", Dimension::force_N, w, "force"),
         positive_quantity(l, "pressure", Dimension::stress_Pa, w, "pressure"));
   }
   const double a = positive_quantity(l, "radius", Dimension::length_m, w, "radius");
-  if (!l.contains("pressure")) {
+  if (!given(l, "pressure")) {
     return CircularLoad::from_force_radius(x, y, positive_quantity(l, "force", Dimension::force_N, w, "force"), a);
   }
   CircularLoad c;
@@ -127,7 +134,7 @@ EvaluationPoint parse_point(const json& p, const std::string& w, std::size_t n_l
     throw InputError(child_pointer(w, "z"),
                      "point is above the surface: z must be >= 0 (depth, positive down), got " + show(e.z_m));
   }
-  if (auto it = p.find("layer"); it != p.end()) {
+  if (auto it = p.find("layer"); it != p.end() && !it->is_null()) {
     if (!it->is_number_integer() || it->get<long long>() < 1 ||
         it->get<long long>() > static_cast<long long>(n_layers)) {
       throw InputError(child_pointer(w, "layer"),
