@@ -25,7 +25,7 @@
 //     the whole circle; singularities at sin ψ = a/r (y = acosh(a/r)) and R₂ = 0
 //     (y ≈ asinh((a² − r²)/(2rz))).
 // half_space_nodes() takes the node count for a truncation error below e^{−44} (≈ 1e-19), at
-// least 16 (enough from r = 1.2a outside, r = 0.7a inside). The field is used where
+// least 16 (enough from r = 1.25a outside and up to r = 0.47a inside). The field is used where
 // |r² − a²|/(2az) >= kMinSeparation = 2 and at most kMaxHalfSpaceNodes nodes are needed
 // (|r − a| >= about 1e-5·a). Units: SI; the coefficients are per unit pressure and
 // dimensionless (stresses) or in m (displacements before the factor (1 + ν)/E).
