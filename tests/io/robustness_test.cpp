@@ -40,5 +40,20 @@ TEST(IoRobustness, DirectoryGivenAsAFileIsNamedAsSuch) {
   fs::remove_all(d);
 }
 
+// nlohmann keeps the last of two equal keys: {"shift_factor": 3, "shift_factor": 2} ran with 2.
+TEST(IoRobustness, DuplicateKeysAreRefusedWithTheirPointer) {
+  const fs::path d = scratch();
+  write_file_atomically(d / "dup.json", R"({"cases": [{"a": 1}, {"loads": [{"x": 1}, {"x": 1, "y": 2, "x": 3}]}]})");
+  EXPECT_EQ(message_of([&] { read_json_file(d / "dup.json"); }),
+            (d / "dup.json").string() + ": /cases/1/loads/1/x: duplicate key 'x' (a key may appear only once in an object)");
+  write_file_atomically(d / "esc.json", R"({"a/b": {"k": [1, 2]}, "a/b": 0})");
+  EXPECT_EQ(message_of([&] { read_json_file(d / "esc.json"); }),
+            (d / "esc.json").string() + ": /a~1b: duplicate key 'a/b' (a key may appear only once in an object)");
+  // The same key in different objects is fine.
+  write_file_atomically(d / "ok.json", R"({"a": {"x": 1}, "b": {"x": 2}, "c": [{"x": 1}, {"x": 2}]})");
+  EXPECT_EQ(read_json_file(d / "ok.json").at("c").at(1).at("x"), 2);
+  fs::remove_all(d);
+}
+
 }  // namespace
 }  // namespace irme::io

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <vector>
 
 #include "irme/core/error.hpp"
 
@@ -17,8 +19,54 @@ json read_json_file(const std::filesystem::path& path) {
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
+  // nlohmann keeps the last of duplicated keys silently; a strict reader refuses them. The
+  // callback tracks the JSON pointer of the value being read to name the first duplicate.
+  struct Frame {
+    bool object = false;
+    std::string key;
+    std::size_t index = 0;
+    std::set<std::string> keys;
+  };
+  std::vector<Frame> stack;
+  std::string duplicate, duplicate_key;
+  const auto pointer_of_stack = [&](std::size_t frames) {
+    std::string ptr;
+    for (std::size_t i = 0; i < frames; ++i) {
+      ptr = stack[i].object ? child_pointer(ptr, stack[i].key) : ptr + "/" + std::to_string(stack[i].index);
+    }
+    return ptr;
+  };
+  const json::parser_callback_t track = [&](int, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start: stack.push_back({true, {}, 0, {}}); break;
+      case json::parse_event_t::array_start: stack.push_back({false, {}, 0, {}}); break;
+      case json::parse_event_t::key: {
+        Frame& f = stack.back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second && duplicate.empty()) {
+          duplicate = pointer_of_stack(stack.size());
+          duplicate_key = f.key;
+        }
+        break;
+      }
+      case json::parse_event_t::value:
+        if (!stack.empty() && !stack.back().object) ++stack.back().index;
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        stack.pop_back();
+        if (!stack.empty() && !stack.back().object) ++stack.back().index;
+        break;
+    }
+    return true;
+  };
   try {
-    return json::parse(text);
+    json j = json::parse(text, track);
+    if (!duplicate.empty()) {
+      throw InputError(path.string() + ": " + duplicate,
+                       "duplicate key '" + duplicate_key + "' (a key may appear only once in an object)");
+    }
+    return j;
   } catch (const json::parse_error& e) {
     // Convert the byte offset into line:column.
     std::size_t line = 1, col = 1;
