@@ -81,6 +81,17 @@ TEST(HalfSpaceField, MatchesTheHankelIntegralAtDepth) {
       }
     }
     ASSERT_GE(pts.size(), 20u);
+    // solve() on the half-space itself splits the shallow points (no residual is left). On the
+    // axis it gives the closed form to rounding; the direct integral is ~5e-9 off there.
+    std::vector<r::EvaluationPoint> far = {{2.0, 0.0, 1e-4, 0}, {0.05, 0.0, 1e-4, 0}, {0.0, 0.0, 1e-4, 0}};
+    const auto split = r::solve(s, {{0.0, 0.0, p, a}}, far);
+    const auto e = worst_error(split, r::solve(s, {{0.0, 0.0, p, a}}, far, direct()));
+    for (int f = 0; f < 3; ++f) EXPECT_LE(e[f], 1e-8) << "half-space shallow, family " << f;
+    const double z = 1e-4, R = std::hypot(a, z), c3 = z * z * z / (R * R * R);
+    EXPECT_NEAR(split[2].stress_Pa.zz, -p * (1.0 - c3), 1e-12 * p);
+    EXPECT_NEAR(split[2].stress_Pa.xx, -0.5 * p * ((1.0 + 2.0 * nu) - 2.0 * (1.0 + nu) * z / R + c3), 1e-12 * p);
+    EXPECT_NEAR(split[2].displacement_m[2], (1.0 + nu) * p / E * (2.0 * (1.0 - nu) * (R - z) + z * (1.0 - z / R)),
+                1e-13 * p * a / E);
     const auto hankel = r::solve(s, {{0.0, 0.0, p, a}}, pts, direct());
     const double q = 1.0 - 2.0 * nu, cE = p * (1.0 + nu) / E;
     for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -117,6 +128,9 @@ TEST(NearSurface, SplitAgreesWithTheDirectIntegral) {
       }
     }
     pts.push_back({0.02, 2.0, 1e-3, 0});
+    // On the bottom of the top layer, far enough for (r + a)/h1 > 100 (residual cut-off C/h1).
+    pts.push_back({0.0, 120.0 * h1, h1, 1});
+    pts.push_back({0.0, 120.0 * h1, 0.7 * h1, 1});
     const auto split = r::solve(rc.structure, rc.loads, pts);
     const auto ref = r::solve(rc.structure, rc.loads, pts, direct());
     const auto e = worst_error(split, ref);
