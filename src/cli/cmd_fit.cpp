@@ -24,6 +24,11 @@
 
 namespace {
 
+// R² is undefined (NaN in the statistics, null in the JSON) when the data have no spread.
+std::string r2_text(double r2) {
+  return std::isfinite(r2) ? fmt::format("{:.6f}", r2) : std::string("undefined (the data have no spread)");
+}
+
 namespace fs = std::filesystem;
 using irme::InputError;
 
@@ -105,7 +110,7 @@ void run_master_curve(const MasterCurveCliOptions& o) {
   fmt::print("  termination {} after {} iterations ({} of {} starts converged)\n", fit.termination, fit.iterations,
              fit.starts_converged, fit.starts);
   print_parameters(st);
-  fmt::print("  rmse(log10 E) = {:.4g}, R² = {:.6f}, s = {:.4g}\n", st.rmse, st.r2, st.residual_standard_error);
+  fmt::print("  rmse(log10 E) = {:.4g}, R² = {}, s = {:.4g}\n", st.rmse, r2_text(st.r2), st.residual_standard_error);
   if (!fit.usable) {
     fmt::print(stderr, "error: the master-curve fit did not converge: {}; no output written\n", fit.message);
     irme::cli::set_exit_code(3);
@@ -142,7 +147,7 @@ void run_fatigue(const FatigueCliOptions& o) {
   fmt::print("  termination {} after {} iterations ({} of {} starts converged)\n", fit.termination, fit.iterations,
              fit.starts_converged, fit.starts);
   print_parameters(st);
-  fmt::print("  rmse(E/Ei) = {:.4g}, R² = {:.6f}\n", st.rmse, st.r2);
+  fmt::print("  rmse(E/Ei) = {:.4g}, R² = {}\n", st.rmse, r2_text(st.r2));
   fmt::print("  {:<10} {:>7} {:>8} {:>8} {:>6} {:>14} {:>14}\n", "specimen", "T (°C)", "f (Hz)", "µε", "points",
              "Nf50 measured", "Nf50 fitted");
   for (const auto& b : fit.beams) {

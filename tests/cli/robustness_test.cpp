@@ -82,4 +82,16 @@ TEST_F(Robustness, CalibrateMeasuredRowErrorsNameFileAndLine) {
   EXPECT_FALSE(fs::exists(path("out")));
 }
 
+// A sweep with no spread (every modulus equal) printed "R² = nan" and Ceres/glog's "WARNING:
+// Logging before InitGoogleLogging() ... Covariance matrix is near rank deficient" on stderr.
+TEST_F(Robustness, FitWithoutSpreadHasNoNanAndNoCeresLog) {
+  std::string csv = "temperature_C,frequency_Hz,modulus_MPa\n";
+  for (const char* f : {"0.1", "1", "10", "25", "5", "2"}) csv += std::string("10,") + f + ",1000\n20," + f + ",1000\n";
+  write("flat.csv", csv);
+  const auto r = run("fit master-curve " + path("flat.csv") + " -o " + path("m.json"));
+  EXPECT_EQ(r.err, "");
+  EXPECT_NE(r.out.find("R² = undefined (the data have no spread)"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
+}
+
 }  // namespace

@@ -5,10 +5,26 @@
 #include <limits>
 
 #include <ceres/ceres.h>
+#include <glog/logging.h>
 #include <fmt/core.h>
 
 namespace irme::identify {
 namespace {
+
+// Ceres reports through glog (LOG(ERROR) "Covariance matrix is near rank deficient", LOG(WARNING)
+// "Error in evaluating the ResidualBlock", each after glog's "Logging before InitGoogleLogging"),
+// straight to stderr. Those outcomes are already in the result (no covariance; a start that did
+// not converge), so the messages are silenced while a fit runs.
+class QuietCeresLog {
+ public:
+  QuietCeresLog() : saved_(FLAGS_minloglevel) { FLAGS_minloglevel = google::GLOG_FATAL; }
+  ~QuietCeresLog() { FLAGS_minloglevel = saved_; }
+  QuietCeresLog(const QuietCeresLog&) = delete;
+  QuietCeresLog& operator=(const QuietCeresLog&) = delete;
+
+ private:
+  int saved_;
+};
 
 struct StartOutcome {
   std::vector<double> x;
@@ -31,6 +47,7 @@ bool is_log(const LeastSquaresProblem& p, std::size_t i) {
 }  // namespace
 
 LeastSquaresResult solve_multistart(const LeastSquaresProblem& p, const std::vector<std::vector<double>>& starts) {
+  const QuietCeresLog quiet;
   const std::size_t np = p.names.size();
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
