@@ -94,4 +94,25 @@ TEST_F(Robustness, FitWithoutSpreadHasNoNanAndNoCeresLog) {
   EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
 }
 
+// Usage errors exited with CLI11's own codes (105-114) and no "error: " prefix, and an unknown
+// command was "A subcommand is required".
+TEST_F(Robustness, UsageErrorsAreExit2WithErrorPrefix) {
+  auto r = run("frobnicate x");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "error: unknown command 'frobnicate'; expected one of: respond, modulus, fatigue-test, fit, "
+                   "simulate, calibrate\nRun with --help for more information.\n");
+  r = run("fit foo");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "error: unknown command 'foo'; expected one of: master-curve, fatigue\n"
+                   "Run with --help for more information.\n");
+  r = run("modulus " + kTopLift + " --temperature 20 --frequency 10 --loading-time 0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "error: --frequency excludes --loading-time\nRun with --help for more information.\n");
+  r = run("respond");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err.rfind("error: input is required", 0), 0u) << r.err;
+  EXPECT_EQ(run("--version").code, 0);
+  EXPECT_EQ(run("respond --help").code, 0);
+}
+
 }  // namespace
