@@ -45,5 +45,22 @@ TEST(ProjectRobustness, TemperatureTableBelowAbsoluteZeroNamesFileAndLine) {
   fs::remove_all(dir);
 }
 
+// --set /layers/99/E0=1 padded the layers with 95 nulls (reported as "/layers/4/thickness:
+// missing required field"); an index must name an element, or "-" append.
+TEST(ProjectRobustness, SetBeyondTheEndOfAnArrayIsRefused) {
+  json doc = io::read_json_file(kExample);
+  EXPECT_EQ(message_of([&] { apply_overrides(doc, {"/layers/99/E0=1"}); }),
+            "--set: cannot set \"/layers/99/E0\": /layers is an array of 5 elements; name one of 0..4 or append "
+            "with \"-\" at the end");
+  EXPECT_EQ(message_of([&] { apply_overrides(doc, {"/layers/-/E0=1"}); }),
+            "--set: cannot set \"/layers/-/E0\": /layers is an array of 5 elements; name one of 0..4 or append "
+            "with \"-\" at the end");
+  EXPECT_EQ(doc.at("layers").size(), 5u);
+  apply_overrides(doc, {"/layers/4/E0=8e7", "/measurements/depths/-=\"1 m\"", "/simulation/increments_per_hour=2"});
+  EXPECT_EQ(doc.at("layers").at(4).at("E0"), 8e7);
+  EXPECT_EQ(doc.at("measurements").at("depths").back(), "1 m");
+  EXPECT_EQ(doc.at("simulation").at("increments_per_hour"), 2);
+}
+
 }  // namespace
 }  // namespace irme::simulate

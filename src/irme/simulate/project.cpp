@@ -416,6 +416,23 @@ double Project::depth_of_top_m(std::size_t layer) const {
   return z;
 }
 
+// The reference tokens of a JSON pointer, unescaped (~1 → /, ~0 → ~).
+static std::vector<std::string> split_pointer(const std::string& pointer) {
+  std::vector<std::string> tokens;
+  std::size_t pos = 1;
+  while (pos <= pointer.size()) {
+    const std::size_t slash = std::min(pointer.find('/', pos), pointer.size());
+    std::string t = pointer.substr(pos, slash - pos);
+    for (std::size_t k = 0; (k = t.find('~', k)) != std::string::npos; ++k) {
+      if (k + 1 < t.size() && t[k + 1] == '1') t.replace(k, 2, "/");
+      else if (k + 1 < t.size() && t[k + 1] == '0') t.replace(k, 2, "~");
+    }
+    tokens.push_back(t);
+    pos = slash + 1;
+  }
+  return tokens;
+}
+
 void apply_overrides(json& document, const std::vector<std::string>& assignments) {
   for (const auto& a : assignments) {
     const auto eq = a.find('=');
@@ -431,7 +448,34 @@ void apply_overrides(json& document, const std::vector<std::string>& assignments
       throw InputError("--set", "value for \"" + pointer + "\" is out of the range of a double: " + text);
     }
     try {
-      document[json::json_pointer(pointer)] = value;
+      // nlohmann pads an array with nulls up to an index beyond its end (/layers/99/E0 made 95
+      // null layers, reported as "/layers/4/thickness: missing required field"); only an
+      // existing element or "-" (append, as the last token) may be named.
+      const json::json_pointer ptr(pointer);
+      const json* node = &document;
+      std::string walked;
+      const auto tokens = split_pointer(pointer);
+      for (std::size_t i = 0; i < tokens.size(); ++i) {
+        const std::string& token = tokens[i];
+        if (node->is_array()) {
+          const bool last = i + 1 == tokens.size();
+          const bool index = !token.empty() && token.find_first_not_of("0123456789") == std::string::npos;
+          if (!(token == "-" && last) && !(index && token.size() < 10 && std::stoul(token) < node->size())) {
+            throw InputError("--set", fmt::format("cannot set \"{}\": {} is an array of {} elements; name one of "
+                                                  "0..{} or append with \"-\" at the end",
+                                                  pointer, walked.empty() ? "/" : walked, node->size(),
+                                                  node->size() == 0 ? 0 : node->size() - 1));
+          }
+          if (token == "-") break;
+          node = &(*node)[std::stoul(token)];
+        } else if (node->is_object() && node->contains(token)) {
+          node = &(*node)[token];
+        } else {
+          break;  // a new key (nlohmann creates it), or an error reported below
+        }
+        walked += "/" + token;
+      }
+      document[ptr] = value;
     } catch (const json::exception& e) {
       throw InputError("--set", "cannot set \"" + pointer + "\": " + e.what());
     }
