@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "irme/io/json_input.hpp"
+#include "irme/simulate/hvs_simulation.hpp"
 #include "irme/simulate/project.hpp"
 #include "support/error_message.hpp"
 
@@ -60,6 +61,15 @@ TEST(ProjectRobustness, SetBeyondTheEndOfAnArrayIsRefused) {
   EXPECT_EQ(doc.at("layers").at(4).at("E0"), 8e7);
   EXPECT_EQ(doc.at("measurements").at("depths").back(), "1 m");
   EXPECT_EQ(doc.at("simulation").at("increments_per_hour"), 2);
+}
+
+// A load_exponent of 1e6 makes the base modulus overflow; the engine's "/layers/2/modulus: ...
+// got inf" now says it is a computed value, and when.
+TEST(ProjectRobustness, ComputedModulusOutOfRangeSaysItIsComputed) {
+  const Project p = load_project(kExample, {"/layers/2/load_exponent=1e6"});
+  EXPECT_EQ(message_of([&] { HvsSimulation sim(p); }),
+            "/layers/2/modulus: at the start of the test, the value computed from the project: modulus must be "
+            "positive and finite (Pa), got inf");
 }
 
 }  // namespace

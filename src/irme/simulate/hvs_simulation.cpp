@@ -43,6 +43,19 @@ struct HvsSimulation::Models {
 
 HvsSimulation::~HvsSimulation() = default;
 
+namespace {
+
+// The response engine refused a structure that the simulation computed from valid-looking project
+// values (an unbound modulus that overflows under a huge load_exponent, say). Its pointer names a
+// computed value ("/layers/2/modulus"), not a key of the project file: say so, and when.
+[[noreturn]] void rethrow_computed(const InputError& e, const std::string& when) {
+  std::string message = e.what();
+  if (!e.where().empty() && message.rfind(e.where() + ": ", 0) == 0) message.erase(0, e.where().size() + 2);
+  throw InputError(e.where(), when + ", the value computed from the project: " + message);
+}
+
+}  // namespace
+
 HvsSimulation::HvsSimulation(Project project) : project_(std::move(project)), models_(std::make_unique<Models>()) {
   const auto& layers = project_.layers;
   const auto& t = project_.traffic;
@@ -78,17 +91,21 @@ HvsSimulation::HvsSimulation(Project project) : project_(std::move(project)), mo
   }
   std::set<double> traffic_loads;
   for (const auto& h : t.hours) traffic_loads.insert(h.wheel_load_N);
-  for (double P : traffic_loads) {
-    const auto st = structure(conditions(s0, 0.0, P, t.speed_m_per_s));
-    models_->traffic.emplace(P, ResponseModel(st, dual_wheel(t, P), strain_points));
-  }
-  std::vector<EvaluationPoint> mdd;
-  for (double z : m.depths_m) mdd.push_back({m.x_m, m.y_m, z, 0});
-  mdd.push_back({m.x_m, m.y_m, m.anchor_depth_m, 0});
-  for (double P : m.loads_N) {
-    if (models_->measurement.count(P)) continue;
-    const auto st = structure(conditions(s0, 0.0, P, m.speed_m_per_s));
-    models_->measurement.emplace(P, ResponseModel(st, dual_wheel(t, P), mdd));
+  try {
+    for (double P : traffic_loads) {
+      const auto st = structure(conditions(s0, 0.0, P, t.speed_m_per_s));
+      models_->traffic.emplace(P, ResponseModel(st, dual_wheel(t, P), strain_points));
+    }
+    std::vector<EvaluationPoint> mdd;
+    for (double z : m.depths_m) mdd.push_back({m.x_m, m.y_m, z, 0});
+    mdd.push_back({m.x_m, m.y_m, m.anchor_depth_m, 0});
+    for (double P : m.loads_N) {
+      if (models_->measurement.count(P)) continue;
+      const auto st = structure(conditions(s0, 0.0, P, m.speed_m_per_s));
+      models_->measurement.emplace(P, ResponseModel(st, dual_wheel(t, P), mdd));
+    }
+  } catch (const InputError& e) {
+    rethrow_computed(e, "at the start of the test");
   }
 }
 
@@ -310,8 +327,9 @@ SimulationSummary HvsSimulation::run(const std::vector<Recorder*>& recorders, co
       record_boundary(h + 1);
       if (options.progress) options.progress(h + 1, N);
     }
+  } catch (const InputError& e) {
+    rethrow_computed(e, "at hour " + std::to_string(summary.hours_done));
   } catch (const std::runtime_error& e) {
-    if (dynamic_cast<const InputError*>(&e)) throw;
     summary.usable = false;
     summary.message = "hour " + std::to_string(summary.hours_done) + ": " + e.what();
   }
