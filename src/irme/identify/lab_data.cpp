@@ -37,15 +37,25 @@ std::string join(const std::vector<std::string>& names) {
   return s;
 }
 
-std::optional<ColumnReader> find_quantity(const io::CsvTable& t, const std::vector<Variant>& variants) {
+// The column of a quantity. Two variants of one quantity (temperature_C and temperature_F) are
+// ambiguous: the first used to win silently, even when the two disagreed.
+std::optional<ColumnReader> find_quantity(const io::CsvTable& t, const std::string& what,
+                                          const std::vector<Variant>& variants) {
+  std::optional<ColumnReader> found;
   for (const auto& v : variants) {
-    if (auto c = t.find_column(v.header)) return ColumnReader{*c, v.header, v.to_canonical};
+    if (auto c = t.find_column(v.header)) {
+      if (found) {
+        throw InputError(t.source, fmt::format("two {} columns, '{}' and '{}': keep only one of them", what,
+                                               found->header, v.header));
+      }
+      found = ColumnReader{*c, v.header, v.to_canonical};
+    }
   }
-  return std::nullopt;
+  return found;
 }
 
 ColumnReader require_quantity(const io::CsvTable& t, const std::string& what, const std::vector<Variant>& variants) {
-  if (auto r = find_quantity(t, variants)) return *r;
+  if (auto r = find_quantity(t, what, variants)) return *r;
   throw InputError(t.source, fmt::format("missing {} column: expected one of {}; columns are: {} "
                                          "(map another header with --column NAME=HEADER)",
                                          what, join_headers(variants), join(t.header)));

@@ -42,8 +42,13 @@ std::string CsvTable::where(std::size_t row) const { return location(source, lin
 
 double CsvTable::number(std::size_t row, std::size_t column) const {
   const std::string& s = rows[row][column];
+  // from_chars takes no leading '+', which spreadsheets write for positive exponents and values.
+  const char* first = s.data() + (s.size() > 1 && s[0] == '+' && s[1] != '-' && s[1] != '+' ? 1 : 0);
   double value = 0.0;
-  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  auto [p, ec] = std::from_chars(first, s.data() + s.size(), value);
+  if (!s.empty() && ec == std::errc::result_out_of_range && p == s.data() + s.size()) {
+    throw InputError(where(row), "column '" + header[column] + "': number out of the range of a double, got \"" + s + "\"");
+  }
   if (s.empty() || ec != std::errc() || p != s.data() + s.size() || !std::isfinite(value)) {
     throw InputError(where(row), "column '" + header[column] + "': expected a number, got \"" + s + "\"");
   }
