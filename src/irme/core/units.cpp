@@ -115,8 +115,13 @@ bool parse_unit(std::string_view unit, double& factor, Dimension& dim) {
 // Splits "<number><spaces><unit>" and parses the number; throws on a malformed number.
 double split_number(std::string_view text, std::string_view& unit, const std::string& where) {
   auto s = trim(text);
+  // from_chars takes no leading '+' ("+5 mm").
+  if (s.size() > 1 && s[0] == '+' && s[1] != '+' && s[1] != '-') s.remove_prefix(1);
   double value = 0.0;
   auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (ec == std::errc::result_out_of_range) {
+    throw InputError(where, "number out of the range of a double in \"" + std::string(text) + "\"");
+  }
   if (ec != std::errc() || p == s.data()) {
     throw InputError(where, "expected a number with an optional unit, got \"" + std::string(text) + "\"");
   }
