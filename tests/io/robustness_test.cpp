@@ -1,5 +1,8 @@
 // Input files that are not what they claim: a number beyond the double range, a directory.
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <vector>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -52,6 +55,25 @@ TEST(IoRobustness, DuplicateKeysAreRefusedWithTheirPointer) {
   // The same key in different objects is fine.
   write_file_atomically(d / "ok.json", R"({"a": {"x": 1}, "b": {"x": 2}, "c": [{"x": 1}, {"x": 2}]})");
   EXPECT_EQ(read_json_file(d / "ok.json").at("c").at(1).at("x"), 2);
+  fs::remove_all(d);
+}
+
+// One target being a directory made the rename loop stop half-way: the files before it were
+// replaced, those after it left as ".<name>.tmp<pid>-<n>" temporaries.
+TEST(IoRobustness, SeveralFilesAreNotHalfReplacedWhenOneTargetIsADirectory) {
+  const fs::path d = scratch();
+  write_file_atomically(d / "a.csv", "old\n");
+  fs::create_directories(d / "b.json");
+  EXPECT_EQ(message_of([&] { write_files_atomically(d, {{"a.csv", "new\n"}, {"b.json", "{}"}, {"c.svg", "<svg/>"}}); }),
+            (d / "b.json").string() + ": cannot replace file: it is a directory");
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(d)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"a.csv", "b.json"}));
+  std::ifstream in(d / "a.csv");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "old");
   fs::remove_all(d);
 }
 

@@ -76,7 +76,27 @@ void write_files_atomically(const fs::path& directory, const std::vector<OutputF
     for (auto& [tmp, target] : staged) fs::remove(tmp, ec);
     throw;
   }
-  for (auto& [tmp, target] : staged) rename_into_place(tmp, target);
+  // A rename that must fail (the target is a directory) is found before any file is replaced,
+  // so that the directory is not left with some new files, some old ones and stray temporaries.
+  const auto remove_from = [&](std::size_t first) {
+    std::error_code ec;
+    for (std::size_t i = first; i < staged.size(); ++i) fs::remove(staged[i].first, ec);
+  };
+  for (const auto& [tmp, target] : staged) {
+    std::error_code ec;
+    if (fs::is_directory(target, ec)) {
+      remove_from(0);
+      throw InputError(target.string(), "cannot replace file: it is a directory");
+    }
+  }
+  for (std::size_t i = 0; i < staged.size(); ++i) {
+    try {
+      rename_into_place(staged[i].first, staged[i].second);
+    } catch (...) {
+      remove_from(i + 1);
+      throw;
+    }
+  }
 }
 
 void ensure_not_input(const fs::path& output, const std::vector<fs::path>& inputs) {
