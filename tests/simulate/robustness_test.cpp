@@ -72,5 +72,19 @@ TEST(ProjectRobustness, ComputedModulusOutOfRangeSaysItIsComputed) {
             "positive and finite (Pa), got inf");
 }
 
+// "HMA bottom,lift" next to "HMA bottom lift" gave history.csv two "E_HMA_bottom_lift_MPa"
+// columns; an empty material name was "./: is a directory".
+TEST(ProjectRobustness, LayerNamesMustGiveDistinctColumnsAndMaterialNamesMustNotBeEmpty) {
+  json doc = io::read_json_file(kExample);
+  doc["layers"][0]["name"] = "HMA bottom,lift";
+  EXPECT_EQ(message_of([&] { parse_project(doc, kExample.parent_path()); }),
+            "/layers/1/name: layer names \"HMA bottom,lift\" and \"HMA bottom lift\" give the same column label "
+            "\"HMA_bottom_lift\" in history.csv");
+  doc = io::read_json_file(kExample);
+  doc["layers"][0]["material"] = "";
+  EXPECT_EQ(message_of([&] { parse_project(doc, kExample.parent_path()); }),
+            "/layers/0/material: the material file name is empty");
+}
+
 }  // namespace
 }  // namespace irme::simulate

@@ -11,6 +11,7 @@
 #include "irme/io/csv.hpp"
 #include "irme/io/json_input.hpp"
 #include "irme/materials/material_file.hpp"
+#include "irme/simulate/outputs.hpp"
 
 namespace irme::simulate {
 namespace {
@@ -126,6 +127,7 @@ LayerSpec parse_layer(const json& v, const std::string& where, bool last, const 
     auto it = v.find("material");
     if (it == v.end()) throw InputError(mw, "missing required field (a material file name or an inline material)");
     if (it->is_string()) {
+      if (it->get<std::string>().empty()) throw InputError(mw, "the material file name is empty");
       const auto path = resolve(dir, it->get<std::string>());
       if (!std::filesystem::exists(path)) throw InputError(mw, "material file not found: \"" + path.string() + "\"");
       materials::AsphaltMaterial m;
@@ -493,9 +495,15 @@ Project parse_project(const json& doc, const std::filesystem::path& directory) {
   if (!it->is_array() || it->size() < 2) throw InputError("/layers", "expected an array of at least two layers, got " + it->dump().substr(0, 80));
   for (std::size_t i = 0; i < it->size(); ++i) {
     p.layers.push_back(parse_layer((*it)[i], child_pointer("/layers", i), i + 1 == it->size(), directory, p.input_files));
-    for (std::size_t j = 0; j < i; ++j)
+    for (std::size_t j = 0; j < i; ++j) {
       if (p.layers[j].name == p.layers[i].name)
         throw InputError(child_pointer(child_pointer("/layers", i), "name"), "duplicate layer name \"" + p.layers[i].name + "\"");
+      // "a b" and "a,b" would give history.csv two columns of the same name.
+      if (column_label(p.layers[j].name) == column_label(p.layers[i].name))
+        throw InputError(child_pointer(child_pointer("/layers", i), "name"),
+                         "layer names \"" + p.layers[j].name + "\" and \"" + p.layers[i].name +
+                             "\" give the same column label \"" + column_label(p.layers[i].name) + "\" in history.csv");
+    }
   }
   if (p.layers.back().kind != LayerKind::unbound) throw InputError(child_pointer("/layers", it->size() - 1), "the last layer (half-space) must be unbound");
   if (!doc.contains("traffic")) throw InputError("/traffic", "missing required field");
