@@ -24,6 +24,11 @@
 
 namespace {
 
+// A converged fit can still be unusable (the data do not determine the parameters).
+std::string failure(const std::string& termination) {
+  return termination == "CONVERGENCE" ? "is not usable" : "did not converge";
+}
+
 // R² is undefined (NaN in the statistics, null in the JSON) when the data have no spread.
 std::string r2_text(double r2) {
   return std::isfinite(r2) ? fmt::format("{:.6f}", r2) : std::string("undefined (the data have no spread)");
@@ -112,7 +117,7 @@ void run_master_curve(const MasterCurveCliOptions& o) {
   print_parameters(st);
   fmt::print("  rmse(log10 E) = {:.4g}, R² = {}, s = {:.4g}\n", st.rmse, r2_text(st.r2), st.residual_standard_error);
   if (!fit.usable) {
-    fmt::print(stderr, "error: the master-curve fit did not converge: {}; no output written\n", fit.message);
+    fmt::print(stderr, "error: the master-curve fit {}: {}; no output written\n", failure(fit.termination), fit.message);
     irme::cli::set_exit_code(3);
     return;
   }
@@ -159,7 +164,7 @@ void run_fatigue(const FatigueCliOptions& o) {
   }
   for (const auto& w : fit.warnings) fmt::print(stderr, "warning: {}\n", w);
   if (!fit.usable) {
-    fmt::print(stderr, "error: the fatigue fit did not converge: {}; no output written\n", fit.message);
+    fmt::print(stderr, "error: the fatigue fit {}: {}; no output written\n", failure(fit.termination), fit.message);
     irme::cli::set_exit_code(3);
     return;
   }
@@ -198,7 +203,8 @@ const irme::cli::CommandRegistrar registrar(40, [](CLI::App& app) {
   fit->footer(
       "First the master curve (seed paper Eqs 1-3) from a frequency sweep, then the fatigue model\n"
       "(Eqs 4-6) from constant-strain beam tests with that master curve.\n"
-      "Exit status: 0 success, 2 bad input, 3 fit did not converge (nothing written).");
+      "Exit status: 0 success, 2 bad input, 3 fit did not converge or the data do not determine the\n"
+      "parameters (nothing written).");
 
   auto mo = std::make_shared<MasterCurveCliOptions>();
   auto* mc = fit->add_subcommand("master-curve", "Fit delta, alpha, beta, gamma, aT to a frequency sweep.");

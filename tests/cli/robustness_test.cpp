@@ -89,9 +89,35 @@ TEST_F(Robustness, FitWithoutSpreadHasNoNanAndNoCeresLog) {
   for (const char* f : {"0.1", "1", "10", "25", "5", "2"}) csv += std::string("10,") + f + ",1000\n20," + f + ",1000\n";
   write("flat.csv", csv);
   const auto r = run("fit master-curve " + path("flat.csv") + " -o " + path("m.json"));
-  EXPECT_EQ(r.err, "");
   EXPECT_NE(r.out.find("R² = undefined (the data have no spread)"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
+  // The flat data do not determine the curve: that was exit 0 with arbitrary parameters.
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.err.rfind("error: the master-curve fit is not usable: the data do not determine the parameters: J^T J "
+                        "is singular at the optimum (no covariance; ",
+                        0),
+            0u)
+      << r.err;
+  EXPECT_FALSE(fs::exists(path("m.json")));
+}
+
+// Beams whose every used point is at E/Ei = 1 (the stiffness falls below the cutoff right after
+// the initial cycles) gave "usable" A, beta, alpha0 with exit 0: Nf50 fitted 9e6 for measured 10.
+TEST_F(Robustness, FatigueFitWithoutDamageInformationIsNotUsable) {
+  std::string csv = "specimen,temperature_C,frequency_Hz,strain_microstrain,cycles,stiffness_MPa\n";
+  for (int b = 0; b < 4; ++b) {
+    const std::string row = "B" + std::to_string(b) + ",20,10," + std::to_string(200 + 200 * (b % 2)) + ",";
+    csv += row + "10,9000\n";
+    for (int n : {100, 1000, 10000, 100000}) csv += row + std::to_string(n) + ",100\n";
+  }
+  write("beams.csv", csv);
+  const auto r = run("fit fatigue " + path("beams.csv") + " --material " + kTopLift + " --initial-cycle 10 -o " +
+                     path("f.json"));
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("error: the fatigue fit is not usable: the data do not determine the parameters"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(path("f.json")));
 }
 
 // Usage errors exited with CLI11's own codes (105-114) and no "error: " prefix, and an unknown

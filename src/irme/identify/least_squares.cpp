@@ -123,6 +123,13 @@ LeastSquaresResult solve_multistart(const LeastSquaresProblem& p, const std::vec
     result.parameters[i] = is_log(p, i) ? std::exp(x[i]) : x[i];
     if (is_log(p, i)) jac[i] = result.parameters[i];
   }
+  // Converged but JᵀJ singular: some combination of the parameters is not determined by the data
+  // (every measured stiffness ratio at 1, a sweep without spread), so the values are arbitrary.
+  if (result.usable && !st.covariance_available) {
+    result.usable = false;
+    result.message = "the data do not determine the parameters: J^T J is singular at the optimum (no covariance; " +
+                     result.message + ")";
+  }
   if (st.covariance_available) {
     st.covariance.assign(np, std::vector<double>(np));
     for (std::size_t i = 0; i < np; ++i) {
