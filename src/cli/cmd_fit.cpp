@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -73,6 +74,14 @@ irme::identify::LabCsvOptions lab_options(const CommonOptions& o) {
 }
 
 void check_outputs(const CommonOptions& o, const std::vector<fs::path>& inputs) {
+  // Before the fit: a directory cannot be replaced by a file (found only after the work was done,
+  // and after the plot had been written).
+  for (const auto& [option, file] : {std::pair<const char*, const std::string*>{"-o", &o.output}, {"--plot", &o.plot}}) {
+    std::error_code ec;
+    if (!file->empty() && fs::is_directory(*file, ec)) {
+      throw InputError(option, "'" + *file + "' is a directory; give a file name");
+    }
+  }
   irme::io::ensure_not_input(o.output, inputs);
   if (!o.plot.empty()) {
     irme::io::ensure_not_input(o.plot, inputs);
@@ -126,11 +135,12 @@ void run_master_curve(const MasterCurveCliOptions& o) {
   m.master_curve = fit.curve;
   m.fit = fit.to_json();
   m.fit["source"] = o.input;
+  std::vector<irme::io::OutputFile> files{{o.output, irme::materials::material_to_json(m).dump(2) + "\n"}};
   if (!o.plot.empty()) {
     const auto plot = irme::identify::master_curve_plot(fit.curve, sweep, "Master curve: " + m.name);
-    irme::io::write_file_atomically(o.plot, irme::report::render_svg(plot));
+    files.push_back({o.plot, irme::report::render_svg(plot)});
   }
-  irme::io::write_file_atomically(o.output, irme::materials::material_to_json(m).dump(2) + "\n");
+  irme::io::write_files_atomically("", files);  // both or neither
   fmt::print("wrote {}{}\n", o.output, o.plot.empty() ? "" : " and " + o.plot);
 }
 
@@ -174,11 +184,12 @@ void run_fatigue(const FatigueCliOptions& o) {
   if (!material.fit.is_null()) fit_json["master_curve"] = material.fit;
   material.fatigue = fit.fatigue;
   material.fit = fit_json;
+  std::vector<irme::io::OutputFile> files{{o.output, irme::materials::material_to_json(material).dump(2) + "\n"}};
   if (!o.plot.empty()) {
     const auto plot = irme::identify::fatigue_plot(fit, "4PB fatigue: " + material.name);
-    irme::io::write_file_atomically(o.plot, irme::report::render_svg(plot));
+    files.push_back({o.plot, irme::report::render_svg(plot)});
   }
-  irme::io::write_file_atomically(o.output, irme::materials::material_to_json(material).dump(2) + "\n");
+  irme::io::write_files_atomically("", files);  // both or neither
   fmt::print("wrote {}{}\n", o.output, o.plot.empty() ? "" : " and " + o.plot);
 }
 

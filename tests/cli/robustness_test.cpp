@@ -141,4 +141,18 @@ TEST_F(Robustness, UsageErrorsAreExit2WithErrorPrefix) {
   EXPECT_EQ(run("respond --help").code, 0);
 }
 
+// -o naming a directory failed only after the fit, when --plot had already been written.
+TEST_F(Robustness, FitOutputThatIsADirectoryIsRefusedBeforeAnythingIsWritten) {
+  fs::create_directories(path("d"));
+  const std::string sweep = kSource + "/tests/data/lab/top-lift/frequency_sweep.csv";
+  auto r = run("fit master-curve " + sweep + " -o " + path("d") + " --plot " + path("p.svg"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "error: -o: '" + path("d") + "' is a directory; give a file name\n");
+  EXPECT_FALSE(fs::exists(path("p.svg")));
+  r = run("fit master-curve " + sweep + " -o " + path("m.json") + " --plot " + path("d"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, "error: --plot: '" + path("d") + "' is a directory; give a file name\n");
+  EXPECT_FALSE(fs::exists(path("m.json")));
+}
+
 }  // namespace
