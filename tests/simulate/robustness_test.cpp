@@ -86,5 +86,24 @@ TEST(ProjectRobustness, LayerNamesMustGiveDistinctColumnsAndMaterialNamesMustNot
             "/layers/0/material: the material file name is empty");
 }
 
+// Sizes that only cost: 1e9 wander positions ran out of memory, 1e5 increments per hour ran for
+// minutes, and 9e8 repetitions at 1 per hour threw std::bad_alloc (exit 4) before the
+// 10-million-hour check was reached.
+TEST(ProjectRobustness, SizesThatCannotBeRunAreRefusedUpFront) {
+  const auto error_with = [](const std::string& set) {
+    return message_of([&] { load_project(kExample, {set}); });
+  };
+  EXPECT_EQ(error_with("/traffic/wander/positions=1000000000"),
+            "/traffic/wander/positions: must be <= 1000 (the cost grows with the positions), got 1000000000");
+  EXPECT_EQ(error_with("/simulation/increments_per_hour=100000"),
+            "/simulation/increments_per_hour: must be <= 1000 (each increment is a full solve), got 100000");
+  json doc = io::read_json_file(kExample);
+  doc["traffic"]["phases"][0]["repetitions"] = 900000000;
+  doc["traffic"]["phases"][0]["repetitions_per_hour"] = 1;
+  EXPECT_EQ(message_of([&] { parse_project(doc, kExample.parent_path()); }),
+            "/traffic/phases/0: this phase is 900000000 hours (900000000 repetitions at 1 per hour), and the test "
+            "may have at most 10 million hours");
+}
+
 }  // namespace
 }  // namespace irme::simulate

@@ -35,15 +35,24 @@ double positive(double v, const std::string& where, const char* what = "must be 
   return v;
 }
 
-int integer_field(const json& object, std::string_view key, const std::string& where, int fallback, int min_value) {
+int integer_field(const json& object, std::string_view key, const std::string& where, int fallback, int min_value,
+                  int max_value = 1000000000, const char* why_max = "") {
   auto it = object.find(key);
   if (it == object.end()) return fallback;
   const std::string field = child_pointer(where, key);
   if (!it->is_number_integer()) throw InputError(field, "expected an integer, got " + it->dump());
   const auto v = it->get<long long>();
-  if (v < min_value || v > 1000000000) throw InputError(field, "must be >= " + std::to_string(min_value) + ", got " + it->dump());
+  if (v < min_value) throw InputError(field, "must be >= " + std::to_string(min_value) + ", got " + it->dump());
+  if (v > max_value) {
+    throw InputError(field, "must be <= " + std::to_string(max_value) + std::string(why_max) + ", got " + it->dump());
+  }
   return static_cast<int>(v);
 }
+
+// Every wander position is a strain point of every traffic solve and every increment a solve of
+// the whole structure: 1e5 positions took a minute and 4 GB, 1e9 ran out of memory.
+constexpr int kMaxWanderPositions = 1000;
+constexpr int kMaxIncrementsPerHour = 1000;
 
 InterfaceSpec parse_interface(const json& v, const std::string& where) {
   InterfaceSpec spec;
@@ -177,6 +186,8 @@ void parse_wander(const json& v, const std::string& where, Traffic& t) {
     const std::string ow = child_pointer(where, "offsets");
     const auto& o = v["offsets"];
     if (!o.is_array() || o.empty()) throw InputError(ow, "expected a non-empty array, got " + o.dump());
+    if (o.size() > static_cast<std::size_t>(kMaxWanderPositions))
+      throw InputError(ow, "at most " + std::to_string(kMaxWanderPositions) + " wander positions, got " + std::to_string(o.size()));
     for (std::size_t i = 0; i < o.size(); ++i)
       t.wander.push_back({quantity_value(o[i], Dimension::length_m, child_pointer(ow, i)), 1.0 / double(o.size())});
     if (v.contains("shares")) {
@@ -196,7 +207,7 @@ void parse_wander(const json& v, const std::string& where, Traffic& t) {
     }
   } else {
     if (v.contains("shares")) throw InputError(child_pointer(where, "shares"), "shares need offsets");
-    const int n = integer_field(v, "positions", where, 5, 1);
+    const int n = integer_field(v, "positions", where, 5, 1, kMaxWanderPositions, " (the cost grows with the positions)");
     const double half = optional_quantity(v, "half_width", Dimension::length_m, where).value_or(0.05);
     if (half < 0.0) throw InputError(child_pointer(where, "half_width"), "must be >= 0, got " + v["half_width"].dump());
     for (int i = 0; i < n; ++i) {
@@ -237,6 +248,13 @@ Traffic parse_traffic(const json& v, const std::string& where, const std::filesy
         throw InputError(child_pointer(w, "repetitions_per_hour"), "must be a whole number >= 1, got " + p["repetitions_per_hour"].dump());
       auto left = static_cast<std::int64_t>(reps);
       const auto per = static_cast<std::int64_t>(rate);
+      // Checked before the hours are made: 9e8 repetitions at 1 per hour threw std::bad_alloc.
+      const double phase_hours = std::ceil(reps / rate);
+      if (double(t.hours.size()) + phase_hours > 1e7) {
+        throw InputError(w, fmt::format("this phase is {:.0f} hours ({} repetitions at {} per hour), and the test may "
+                                        "have at most 10 million hours",
+                                        phase_hours, p["repetitions"].dump(), p["repetitions_per_hour"].dump()));
+      }
       while (left > 0) {
         const auto n = std::min(left, per);
         t.hours.push_back({n, load});
@@ -387,7 +405,8 @@ Measurements parse_measurements(const json& v, const std::string& where) {
 SimulationSettings parse_settings(const json& v, const std::string& where) {
   check_keys(v, {"increments_per_hour", "slipped_below", "full_bond", "full_slip", "max_damage", "strain_floor_microstrain"}, where);
   SimulationSettings s;
-  s.increments_per_hour = integer_field(v, "increments_per_hour", where, 1, 1);
+  s.increments_per_hour =
+      integer_field(v, "increments_per_hour", where, 1, 1, kMaxIncrementsPerHour, " (each increment is a full solve)");
   if (auto x = optional_quantity(v, "slipped_below", Dimension::spring_Pa_per_m, where)) s.slipped_below_Pa_per_m = positive(*x, child_pointer(where, "slipped_below"));
   if (auto x = optional_quantity(v, "full_bond", Dimension::spring_Pa_per_m, where)) s.full_bond_Pa_per_m = positive(*x, child_pointer(where, "full_bond"));
   if (auto x = optional_quantity(v, "full_slip", Dimension::spring_Pa_per_m, where)) s.full_slip_Pa_per_m = positive(*x, child_pointer(where, "full_slip"));
