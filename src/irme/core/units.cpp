@@ -166,7 +166,13 @@ double parse_quantity(std::string_view text, const Dimension& expected, const st
     throw InputError(where, "unit '" + std::string(unit) + "' in \"" + std::string(text) +
                                 "\" is not a unit of " + si_unit_name(expected));
   }
-  return value * factor;
+  // "1e300 GPa" is a finite number but 1e309 Pa is not.
+  const double si = value * factor;
+  if (!std::isfinite(si) || (si == 0.0 && value != 0.0)) {
+    throw InputError(where, "\"" + std::string(text) + "\" is out of the range of a double in " +
+                                si_unit_name(expected));
+  }
+  return si;
 }
 
 double parse_temperature_C(std::string_view text, const std::string& where) {
