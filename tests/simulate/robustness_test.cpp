@@ -105,5 +105,18 @@ TEST(ProjectRobustness, SizesThatCannotBeRunAreRefusedUpFront) {
             "may have at most 10 million hours");
 }
 
+// A traffic row of 1e300 repetitions was cast to int64 (undefined; in practice -9.2e18
+// repetitions, a negative ESAL and a "completed" run).
+TEST(ProjectRobustness, TrafficFileRepetitionsAreBounded) {
+  const fs::path dir = fs::temp_directory_path() / ("irme_traffic_robustness_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "traffic.csv") << "hour,repetitions,load_kN\n0,1000,40\n1,1e300,40\n";
+  json doc = io::read_json_file(kExample);
+  doc["traffic"] = {{"file", (dir / "traffic.csv").string()}};
+  EXPECT_EQ(message_of([&] { parse_project(doc, kExample.parent_path()); }),
+            (dir / "traffic.csv").string() + ":3: column 'repetitions': must be at most 1e12 in one hour, got 1e300");
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace irme::simulate

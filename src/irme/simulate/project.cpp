@@ -277,6 +277,8 @@ Traffic parse_traffic(const json& v, const std::string& where, const std::filesy
       if (h != double(r)) throw InputError(table.where(r), "column 'hour': expected hour " + std::to_string(r) + " (consecutive from 0), got " + table.cell(r, ch));
       const double n = table.number(r, cr);
       if (n < 0.0 || n != std::floor(n)) throw InputError(table.where(r), "column 'repetitions': must be a whole number >= 0, got " + table.cell(r, cr));
+      // The same bound as a phase's repetitions; 1e300 became -9.2e18 repetitions (int64 overflow).
+      if (n > 1e12) throw InputError(table.where(r), "column 'repetitions': must be at most 1e12 in one hour, got " + table.cell(r, cr));
       const double load = table.number(r, cl);
       if (!(load > 0.0)) throw InputError(table.where(r), "column 'load_kN': must be > 0, got " + table.cell(r, cl));
       t.hours.push_back({static_cast<std::int64_t>(n), load * 1e3});
