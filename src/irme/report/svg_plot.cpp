@@ -76,7 +76,9 @@ Axis make_axis(std::vector<double> values, bool log, double fixed_min, double fi
     if (!std::isfinite(fixed_min)) lo = a.t(*mn);
     if (!std::isfinite(fixed_max)) hi = a.t(*mx);
   }
-  if (!(hi > lo)) {
+  // A range below the resolution of its values (1e300 and the next double) would make a tick
+  // step smaller than one ulp, and the tick loop would never end: treat it as a single value.
+  if (!(hi > lo) || (!log && hi - lo <= 1e-12 * std::max(std::fabs(lo), std::fabs(hi)))) {
     const double pad = lo == 0 ? 1.0 : std::fabs(lo) * 0.1;
     lo -= log ? 0.5 : pad;
     hi += log ? 0.5 : pad;
@@ -99,7 +101,7 @@ Axis make_axis(std::vector<double> values, bool log, double fixed_min, double fi
       std::sort(ticks.begin(), ticks.end());
     }
   } else {
-    const double raw = (hi - lo) / 6.0;
+    const double raw = hi / 6.0 - lo / 6.0;  // no overflow for a range as wide as the doubles
     const double mag = std::pow(10.0, std::floor(std::log10(raw)));
     double step = mag;
     for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
@@ -108,10 +110,11 @@ Axis make_axis(std::vector<double> values, bool log, double fixed_min, double fi
         break;
       }
     }
-    if (!std::isfinite(fixed_min)) lo = std::floor(lo / step) * step;
-    if (!std::isfinite(fixed_max)) hi = std::ceil(hi / step) * step;
-    for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step) {
-      ticks.push_back(std::fabs(v) < step * 1e-9 ? 0.0 : v);
+    if (const double l = std::floor(lo / step) * step; !std::isfinite(fixed_min) && std::isfinite(l)) lo = l;
+    if (const double h = std::ceil(hi / step) * step; !std::isfinite(fixed_max) && std::isfinite(h)) hi = h;
+    int n = 0;
+    for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9 && n < 100; v += step, ++n) {
+      if (std::isfinite(v)) ticks.push_back(std::fabs(v) < step * 1e-9 ? 0.0 : v);
     }
   }
   a.lo = lo;
@@ -137,10 +140,13 @@ void render_panel(std::ostringstream& out, const Plot& p, double ox, double oy, 
   std::vector<double> xticks, yticks;
   Axis ax = make_axis(xs, p.log_x, p.x_min, p.x_max, xticks);
   Axis ay = make_axis(ys, p.log_y, p.y_min, p.y_max, yticks);
-  auto X = [&](double v) { return left + (ax.t(v) - ax.lo) / (ax.hi - ax.lo) * pw; };
-  auto Y = [&](double v) { return top + ph - (ay.t(v) - ay.lo) / (ay.hi - ay.lo) * ph; };
-  auto XT = [&](double t) { return left + (t - ax.lo) / (ax.hi - ax.lo) * pw; };
-  auto YT = [&](double t) { return top + ph - (t - ay.lo) / (ay.hi - ay.lo) * ph; };
+  // Fractions of the axis computed on halves, so that a range as wide as the doubles (hi − lo
+  // overflows) still maps into the panel.
+  const auto frac = [](double t, const Axis& a) { return (t / 2 - a.lo / 2) / (a.hi / 2 - a.lo / 2); };
+  auto X = [&](double v) { return left + frac(ax.t(v), ax) * pw; };
+  auto Y = [&](double v) { return top + ph - frac(ay.t(v), ay) * ph; };
+  auto XT = [&](double t) { return left + frac(t, ax) * pw; };
+  auto YT = [&](double t) { return top + ph - frac(t, ay) * ph; };
 
   out << "<g transform=\"translate(" << num(ox) << "," << num(oy) << ")\">\n";
   out << "<rect x=\"0\" y=\"0\" width=\"" << W << "\" height=\"" << H << "\" fill=\"white\"/>\n";
