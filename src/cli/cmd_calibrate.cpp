@@ -1,4 +1,5 @@
 // irme calibrate — fit the shift factor φ (or other project values) to measured MDD deflections.
+#include <cmath>
 #include <chrono>
 #include <memory>
 #include <string>
@@ -63,8 +64,9 @@ void run_calibrate(const CalibrateOptions& o) {
   files.push_back({"calibration.svg", deflection_plot(p, s.curves, measured)});
   irme::io::write_files_atomically(o.output, files);
   for (const auto& cp : s.parameters)
-    fmt::print(stderr, "calibrate: {} = {:.6g} (standard error {:.3g}; start {:.6g})\n", cp.pointer, cp.value,
-               cp.standard_error, cp.initial);
+    fmt::print(stderr, "calibrate: {} = {:.6g} (standard error {}; start {:.6g})\n", cp.pointer, cp.value,
+               std::isfinite(cp.standard_error) ? fmt::format("{:.3g}", cp.standard_error) : std::string("n/a"),
+               cp.initial);
   fmt::print(stderr, "calibrate: rmse(log10) = {:.4g} over {} residuals, {} simulations; wrote {}/\n", s.rmse_log10, s.n,
              s.simulations, o.output);
   if (!s.usable) {

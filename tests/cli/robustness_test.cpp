@@ -155,4 +155,23 @@ TEST_F(Robustness, FitOutputThatIsADirectoryIsRefusedBeforeAnythingIsWritten) {
   EXPECT_FALSE(fs::exists(path("m.json")));
 }
 
+// A whole-number parameter: exp(log(150000)) = 149999.99999999994 made the valid start an input
+// error ("must be a whole number"); once past the start, a failed Jacobian gave rmse 0 and
+// standard error 0, and Ceres's glog line "Terminating: Residual and Jacobian evaluation failed".
+TEST_F(Robustness, CalibrateParameterThatCannotBeVariedIsNotUsableNotGarbage) {
+  ASSERT_EQ(run("simulate " + kShortProject + " -q -o " + path("sim")).code, 0);
+  const auto r = run("calibrate " + kShortProject + " --measured " + path("sim/deflections.csv") + " -o " +
+                     path("cal") + " --parameter /traffic/phases/0/repetitions --max-iterations 5");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_EQ(r.err.find("149999.99"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("Residual and Jacobian evaluation failed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("calibrate: /traffic/phases/0/repetitions = 150000 (standard error n/a; start 150000)"),
+            std::string::npos)
+      << r.err;
+  const auto j = json_of("cal/calibration.json");
+  EXPECT_TRUE(j.at("parameters").at("/traffic/phases/0/repetitions").at("standard_error").is_null());
+  EXPECT_LT(j.at("rmse_log10").get<double>(), 1e-6);  // the start reproduces the synthetic data
+  EXPECT_FALSE(j.at("usable").get<bool>());
+}
+
 }  // namespace

@@ -11,20 +11,6 @@
 namespace irme::identify {
 namespace {
 
-// Ceres reports through glog (LOG(ERROR) "Covariance matrix is near rank deficient", LOG(WARNING)
-// "Error in evaluating the ResidualBlock", each after glog's "Logging before InitGoogleLogging"),
-// straight to stderr. Those outcomes are already in the result (no covariance; a start that did
-// not converge), so the messages are silenced while a fit runs.
-class QuietCeresLog {
- public:
-  QuietCeresLog() : saved_(FLAGS_minloglevel) { FLAGS_minloglevel = google::GLOG_FATAL; }
-  ~QuietCeresLog() { FLAGS_minloglevel = saved_; }
-  QuietCeresLog(const QuietCeresLog&) = delete;
-  QuietCeresLog& operator=(const QuietCeresLog&) = delete;
-
- private:
-  int saved_;
-};
 
 struct StartOutcome {
   std::vector<double> x;
@@ -45,6 +31,9 @@ bool is_log(const LeastSquaresProblem& p, std::size_t i) {
 }
 
 }  // namespace
+
+QuietCeresLog::QuietCeresLog() : saved_(FLAGS_minloglevel) { FLAGS_minloglevel = google::GLOG_FATAL; }
+QuietCeresLog::~QuietCeresLog() { FLAGS_minloglevel = saved_; }
 
 LeastSquaresResult solve_multistart(const LeastSquaresProblem& p, const std::vector<std::vector<double>>& starts) {
   const QuietCeresLog quiet;

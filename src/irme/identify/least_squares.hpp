@@ -22,6 +22,22 @@ class Problem;
 
 namespace irme::identify {
 
+// Ceres reports through glog (LOG(ERROR) "Covariance matrix is near rank deficient", LOG(WARNING)
+// "Error in evaluating the ResidualBlock", "Terminating: Residual and Jacobian evaluation
+// failed", each after glog's "Logging before InitGoogleLogging"), straight to stderr. Those
+// outcomes are in the fit's result already, so a fit holds one of these while it runs: it
+// silences glog below FATAL and restores the level afterwards.
+class QuietCeresLog {
+ public:
+  QuietCeresLog();
+  ~QuietCeresLog();
+  QuietCeresLog(const QuietCeresLog&) = delete;
+  QuietCeresLog& operator=(const QuietCeresLog&) = delete;
+
+ private:
+  int saved_;
+};
+
 struct LeastSquaresProblem {
   std::vector<std::string> names;
   std::vector<double> lower;   // bounds in the fitted (internal) parameterisation

@@ -1,5 +1,7 @@
 #include "irme/simulate/calibration.hpp"
 
+#include "irme/identify/least_squares.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -98,10 +100,16 @@ struct Evaluator {
   mutable int simulations = 0;
   std::function<void(int, double)> progress;
 
+  std::vector<double> start_internal, start_value;  // the start, fitted and as given
+
   nlohmann::json with(const double* x) const {
     nlohmann::json d = document;
-    for (std::size_t i = 0; i < pointers.size(); ++i)
-      d[nlohmann::json::json_pointer(pointers[i])] = log_param[i] ? std::exp(x[i]) : x[i];
+    for (std::size_t i = 0; i < pointers.size(); ++i) {
+      // At the start the value as given: exp(log(150000)) is 149999.99999999994, which the
+      // project refuses where a whole number is required.
+      const double v = x[i] == start_internal[i] ? start_value[i] : log_param[i] ? std::exp(x[i]) : x[i];
+      d[nlohmann::json::json_pointer(pointers[i])] = v;
+    }
     return d;
   }
 
@@ -178,6 +186,8 @@ CalibrationSummary calibrate(const nlohmann::json& document, const std::filesyst
     ev.pointers.push_back(ptr);
     ev.log_param.push_back(lg);
     x.push_back(lg ? std::log(v) : v);
+    ev.start_internal.push_back(x.back());
+    ev.start_value.push_back(v);
     s.parameters.push_back({ptr, v, v, 0.0, lg});
   }
   for (std::size_t i = 0; i < measured.size(); ++i) {
@@ -188,8 +198,10 @@ CalibrationSummary calibrate(const nlohmann::json& document, const std::filesyst
   const std::size_t p = x.size();
   if (s.n <= p) throw InputError("--measured", "need more positive measured deflections (" + std::to_string(s.n) +
                                                    ") than parameters (" + std::to_string(p) + ")");
-  // Validate the starting point (bad input is an InputError, not a failed fit).
-  (void)project_for_measurements(ev.with(x.data()), directory, measured, options.measured_locations);
+  // Validate the starting point (bad input is an InputError, not a failed fit). The document
+  // itself, not ev.with(x): exp(log(150000)) = 149999.99999999994 made a valid whole-number start
+  // "must be a whole number".
+  (void)project_for_measurements(document, directory, measured, options.measured_locations);
 
   ceres::NumericDiffOptions nd;
   nd.relative_step_size = 1e-4;
@@ -207,7 +219,10 @@ CalibrationSummary calibrate(const nlohmann::json& document, const std::filesyst
   so.gradient_tolerance = 1e-12;
   so.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
+  {
+    const identify::QuietCeresLog quiet;  // "Terminating: Residual and Jacobian evaluation failed" etc.
+    ceres::Solve(so, &problem, &summary);
+  }
   s.iterations = static_cast<int>(summary.iterations.size());
   s.usable = summary.IsSolutionUsable() && summary.termination_type != ceres::NO_CONVERGENCE;
   s.message = summary.BriefReport();
@@ -218,8 +233,17 @@ CalibrationSummary calibrate(const nlohmann::json& document, const std::filesyst
   ceres::CRSMatrix jac;
   const bool evaluated = problem.Evaluate(ceres::Problem::EvaluateOptions(), &final_cost, &res, nullptr, &jac);
   if (!evaluated) {
+    // No Jacobian (a neighbouring trial was infeasible): no standard errors, and the rmse comes
+    // from the final run below. Both used to be reported as 0.
     s.usable = false;
     s.message += "; the model could not be evaluated at the optimum";
+    s.rmse_log10 = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t i = 0; i < p; ++i) {
+      auto& cp = s.parameters[i];
+      cp.value = cp.log_transformed ? std::exp(x[i]) : x[i];
+      if (x[i] == ev.start_internal[i]) cp.value = ev.start_value[i];
+      cp.standard_error = std::numeric_limits<double>::quiet_NaN();
+    }
   } else {
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(jac.num_rows, jac.num_cols);
     for (int r = 0; r < jac.num_rows; ++r)
@@ -248,6 +272,14 @@ CalibrationSummary calibrate(const nlohmann::json& document, const std::filesyst
   s.calculated = run_at_measured(fp, measured, &ok, &s.curves);
   s.simulations = ev.simulations + 1;
   if (!ok) s.usable = false;
+  if (!evaluated && ok) {
+    double ssr = 0.0;
+    for (std::size_t i : ev.used) {
+      const double r = std::log10(s.calculated[i].deflection_m) - std::log10(measured[i].deflection_m);
+      ssr += r * r;
+    }
+    s.rmse_log10 = std::sqrt(ssr / double(ev.used.size()));
+  }
   return s;
 }
 
