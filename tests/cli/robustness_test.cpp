@@ -174,4 +174,19 @@ TEST_F(Robustness, CalibrateParameterThatCannotBeVariedIsNotUsableNotGarbage) {
   EXPECT_FALSE(j.at("usable").get<bool>());
 }
 
+// --A 250 (log10 of the viscosity about 1e241) gave a non-finite Jacobian, on which the dense SVD
+// of ceres::Covariance crashed: segmentation fault. --A 400 overflows the viscosity itself and
+// is bad input.
+TEST_F(Robustness, FitWithAbsurdViscosityDoesNotCrash) {
+  const std::string sweep = kSource + "/tests/data/lab/top-lift/frequency_sweep.csv";
+  auto r = run("fit master-curve " + sweep + " -o " + path("m.json") + " --A 250");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_EQ(r.err.rfind("error: the master-curve fit did not converge: ", 0), 0u) << r.err;
+  EXPECT_FALSE(fs::exists(path("m.json")));
+  r = run("fit master-curve " + sweep + " -o " + path("m.json") + " --A 400");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err, "error: --A: the viscosity at the reference temperature overflows: A + VTS*log10(T_ref in K) = "
+                   "391.3535900326541 must be <= 300 (log10 log10 of the viscosity in cP)\n");
+}
+
 }  // namespace

@@ -84,7 +84,13 @@ LeastSquaresResult solve_multistart(const LeastSquaresProblem& p, const std::vec
   std::vector<double> x = best.x;
   p.add_residuals(pb, x.data());
   double cost = 0;
-  pb.Evaluate(ceres::Problem::EvaluateOptions(), &cost, &result.residuals, nullptr, nullptr);
+  ceres::CRSMatrix jacobian;
+  const bool evaluated = pb.Evaluate(ceres::Problem::EvaluateOptions(), &cost, &result.residuals, nullptr, &jacobian);
+  // Eigen's SVD (inside ceres::Covariance) crashes on a non-finite Jacobian (--A 250: log10 of the
+  // viscosity about 1e241, segmentation fault); such an optimum has no covariance.
+  bool finite_jacobian = evaluated;
+  for (double v : jacobian.values) finite_jacobian = finite_jacobian && std::isfinite(v);
+  for (double v : result.residuals) finite_jacobian = finite_jacobian && std::isfinite(v);
   FitStatistics& st = result.statistics;
   st.n = result.residuals.size();
   st.p = np;
@@ -102,7 +108,7 @@ LeastSquaresResult solve_multistart(const LeastSquaresProblem& p, const std::vec
     co.num_threads = 1;
     ceres::Covariance covariance(co);
     std::vector<std::pair<const double*, const double*>> blocks = {{x.data(), x.data()}};
-    st.covariance_available = std::isfinite(s2) && covariance.Compute(blocks, &pb) &&
+    st.covariance_available = std::isfinite(s2) && finite_jacobian && covariance.Compute(blocks, &pb) &&
                               covariance.GetCovarianceBlock(x.data(), x.data(), cov_internal.data());
   }
 

@@ -73,6 +73,13 @@ void MasterCurveFitOptions::validate() const {
   if (!std::isfinite(reference_temperature_C) || reference_temperature_C <= -273.15) {
     throw InputError("--reference-temperature", fmt::format("must be above absolute zero, got {}", reference_temperature_C));
   }
+  // The same bound as a material file's (materials::material_from_json): beyond it log10 eta
+  // overflows and every start failed with "ParameterBlock ... has at least one invalid value".
+  if (const double v = A + VTS * std::log10(reference_temperature_C + 273.15); !(v <= 300.0)) {
+    throw InputError("--A", fmt::format("the viscosity at the reference temperature overflows: A + VTS*log10(T_ref "
+                                        "in K) = {} must be <= 300 (log10 log10 of the viscosity in cP)",
+                                        v));
+  }
   if (max_iterations < 1) throw InputError("--max-iterations", fmt::format("must be at least 1, got {}", max_iterations));
   if (!(function_tolerance > 0) || !(gradient_tolerance > 0) || !(parameter_tolerance > 0)) {
     throw InputError("tolerances", "must be positive");

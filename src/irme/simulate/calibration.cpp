@@ -231,7 +231,9 @@ CalibrationSummary calibrate(const nlohmann::json& document, const std::filesyst
   double final_cost = 0.0;
   std::vector<double> res;
   ceres::CRSMatrix jac;
-  const bool evaluated = problem.Evaluate(ceres::Problem::EvaluateOptions(), &final_cost, &res, nullptr, &jac);
+  bool evaluated = problem.Evaluate(ceres::Problem::EvaluateOptions(), &final_cost, &res, nullptr, &jac);
+  for (double v : jac.values) evaluated = evaluated && std::isfinite(v);  // no factorisation of NaN
+  for (double v : res) evaluated = evaluated && std::isfinite(v);
   if (!evaluated) {
     // No Jacobian (a neighbouring trial was infeasible): no standard errors, and the rmse comes
     // from the final run below. Both used to be reported as 0.
