@@ -2,23 +2,16 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <vector>
 
 #include "irme/core/error.hpp"
+#include "irme/io/text_file.hpp"
 
 namespace irme::io {
 
 json read_json_file(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path.string(), "is a directory, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string text = read_text_file(path);
   // nlohmann keeps the last of duplicated keys silently; a strict reader refuses them. The
   // callback tracks the JSON pointer of the value being read to name the first duplicate.
   struct Frame {
