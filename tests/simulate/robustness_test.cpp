@@ -68,8 +68,18 @@ TEST(ProjectRobustness, SetBeyondTheEndOfAnArrayIsRefused) {
 TEST(ProjectRobustness, ComputedModulusOutOfRangeSaysItIsComputed) {
   const Project p = load_project(kExample, {"/layers/2/load_exponent=1e6"});
   EXPECT_EQ(message_of([&] { HvsSimulation sim(p); }),
-            "/layers/2/modulus: at the start of the test, the value computed from the project: modulus must be "
-            "positive and finite (Pa), got inf");
+            "/layers/2/modulus: at the start of the test, in the strain model (the dual wheel and the bottom of "
+            "each asphalt layer at each wander position), computed from the project: modulus must be positive and "
+            "finite (Pa), got inf");
+  // A measurement position 100 km from the wheels (too costly for the engine): its "/points/1" is
+  // MDD depth 1.
+  const Project far = load_project(kExample, {"/measurements/position/x=1e5"});
+  const std::string msg = message_of([&] { HvsSimulation sim(far); });
+  EXPECT_EQ(msg.rfind("/measurements/depths/1: at the start of the test, in the MDD model (measurements.position and "
+                      "depths, the dual wheel), computed from the project: ",
+                      0),
+            0u)
+      << msg;
 }
 
 // "HMA bottom,lift" next to "HMA bottom lift" gave history.csv two "E_HMA_bottom_lift_MPa"

@@ -48,10 +48,10 @@ namespace {
 // The response engine refused a structure that the simulation computed from valid-looking project
 // values (an unbound modulus that overflows under a huge load_exponent, say). Its pointer names a
 // computed value ("/layers/2/modulus"), not a key of the project file: say so, and when.
-[[noreturn]] void rethrow_computed(const InputError& e, const std::string& when) {
+[[noreturn]] void rethrow_computed(const InputError& e, const std::string& when, const std::string& where = "") {
   std::string message = e.what();
   if (!e.where().empty() && message.rfind(e.where() + ": ", 0) == 0) message.erase(0, e.where().size() + 2);
-  throw InputError(e.where(), when + ", the value computed from the project: " + message);
+  throw InputError(where.empty() ? e.where() : where, when + ", computed from the project: " + message);
 }
 
 }  // namespace
@@ -96,16 +96,29 @@ HvsSimulation::HvsSimulation(Project project) : project_(std::move(project)), mo
       const auto st = structure(conditions(s0, 0.0, P, t.speed_m_per_s));
       models_->traffic.emplace(P, ResponseModel(st, dual_wheel(t, P), strain_points));
     }
-    std::vector<EvaluationPoint> mdd;
-    for (double z : m.depths_m) mdd.push_back({m.x_m, m.y_m, z, 0});
-    mdd.push_back({m.x_m, m.y_m, m.anchor_depth_m, 0});
+  } catch (const InputError& e) {
+    rethrow_computed(e, "at the start of the test, in the strain model (the dual wheel and the bottom of each "
+                        "asphalt layer at each wander position)");
+  }
+  std::vector<EvaluationPoint> mdd;
+  for (double z : m.depths_m) mdd.push_back({m.x_m, m.y_m, z, 0});
+  mdd.push_back({m.x_m, m.y_m, m.anchor_depth_m, 0});
+  try {
     for (double P : m.loads_N) {
       if (models_->measurement.count(P)) continue;
       const auto st = structure(conditions(s0, 0.0, P, m.speed_m_per_s));
       models_->measurement.emplace(P, ResponseModel(st, dual_wheel(t, P), mdd));
     }
   } catch (const InputError& e) {
-    rethrow_computed(e, "at the start of the test");
+    // The engine's "/points/<i>" is the i-th MDD depth (the last one the anchor).
+    std::string where = e.where();
+    if (where.rfind("/points/", 0) == 0) {
+      const std::size_t i = std::stoul(where.substr(8));
+      const std::string what = i < m.depths_m.size() ? "/measurements/depths/" + std::to_string(i) : "/measurements/anchor_depth";
+      rethrow_computed(e, "at the start of the test, in the MDD model (measurements.position and depths, the dual wheel)",
+                       what);
+    }
+    rethrow_computed(e, "at the start of the test, in the MDD model");
   }
 }
 
