@@ -7,24 +7,20 @@
 #include <benchmark/benchmark.h>
 #include <ceres/jet.h>
 
+#include "irme/materials/material_file.hpp"
 #include "irme/materials/time_hardening.hpp"
 
 namespace {
 
 using namespace irme::materials;
 
-MasterCurve top_lift() {
-  MasterCurve m;
-  m.delta = 2.301;
-  m.alpha = 1.855;
-  m.beta = -0.3984;
-  m.gamma = 0.938905;
-  m.aT = 1.354133;
-  m.A = 9.6307;
-  m.VTS = -3.5047;
+// The seed paper's top lift (Tables 2-3), as shipped in data/materials.
+const AsphaltMaterial& top_lift_material() {
+  static const AsphaltMaterial m = read_material_file(IRME_SOURCE_DIR "/data/materials/hvs-top-lift.json");
   return m;
 }
-const FatigueModel kTop{14.47997, 0.09845, 0.0, -3.75102, -1.87551, 0.0, 200.0, 3000.0};
+MasterCurve top_lift() { return top_lift_material().master_curve; }
+const FatigueModel kTop = *top_lift_material().fatigue;
 
 std::vector<double> grid() {
   std::vector<double> c;

@@ -49,17 +49,7 @@ materials::FatigueParameters<T> parameters_from(const T* p, const Layout& l, con
 }
 
 materials::FatigueModel model_from(const std::vector<double>& x, const Layout& l, const FatigueFitOptions& o) {
-  const auto f = parameters_from(x.data(), l, o);
-  materials::FatigueModel m;
-  m.A = f.A;
-  m.beta = f.beta;
-  m.alpha0 = f.alpha0;
-  m.gamma = f.gamma;
-  m.delta = f.delta;
-  m.alpha1 = f.alpha1;
-  m.strain_ref_microstrain = o.strain_ref_microstrain;
-  m.E_ref_MPa = o.E_ref_MPa;
-  return m;
+  return materials::fatigue_model(parameters_from(x.data(), l, o));
 }
 
 // One beam's prepared data.
@@ -327,12 +317,7 @@ FatigueFitSummary fit_fatigue(const FatigueData& data, const materials::MasterCu
   }
 
   const LeastSquaresResult r = solve_multistart(problem, starts);
-  s.usable = r.usable;
-  s.termination = r.termination;
-  s.message = r.message;
-  s.iterations = r.iterations;
-  s.starts = r.starts;
-  s.starts_converged = r.starts_converged;
+  static_cast<FitOutcome&>(s) = r;
   s.statistics = r.statistics;
   s.fatigue = model_from(r.internal, layout, o);
 
@@ -390,12 +375,7 @@ nlohmann::json FatigueFitSummary::to_json() const {
   j["fixed"] = fixed;
   j["stiffness_ratio_cutoff"] = options.stiffness_ratio_cutoff;
   j["initial_cycle"] = options.initial_cycle;
-  j["termination"] = termination;
-  j["usable"] = usable;
-  j["message"] = message;
-  j["iterations"] = iterations;
-  j["starts"] = starts;
-  j["starts_converged"] = starts_converged;
+  j.update(outcome_to_json(*this));
   j.update(statistics_to_json(statistics, ""));
   json beams_json = json::array();
   for (const auto& b : beams) {

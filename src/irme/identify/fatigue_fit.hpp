@@ -63,13 +63,7 @@ struct BeamFitResult {
   std::vector<double> curve_cycles, curve_ratio;
 };
 
-struct FatigueFitSummary {
-  bool usable = false;
-  std::string termination;
-  std::string message;
-  int iterations = 0;
-  int starts = 0;
-  int starts_converged = 0;
+struct FatigueFitSummary : FitOutcome {  // usable, termination, message, iterations, starts
   materials::FatigueModel fatigue;   // fitted (tied/fixed parameters filled in)
   FitStatistics statistics;          // residuals in stiffness ratio; parameters A, beta, alpha0 [, gamma, delta, alpha1]
   std::vector<BeamFitResult> beams;

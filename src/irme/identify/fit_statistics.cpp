@@ -4,6 +4,11 @@
 
 namespace irme::identify {
 
+nlohmann::json outcome_to_json(const FitOutcome& o) {
+  return {{"termination", o.termination}, {"usable", o.usable},         {"message", o.message},
+          {"iterations", o.iterations},   {"starts", o.starts},         {"starts_converged", o.starts_converged}};
+}
+
 nlohmann::json statistics_to_json(const FitStatistics& s, const std::string& residual_suffix) {
   using nlohmann::json;
   auto num = [](double x) { return std::isfinite(x) ? json(x) : json(nullptr); };

@@ -14,6 +14,19 @@
 
 namespace irme::identify {
 
+// How a multi-start fit ended; shared by the solver's result and every fit summary.
+struct FitOutcome {
+  bool usable = false;      // the best start converged to a finite optimum with a usable Jacobian
+  std::string termination;  // Ceres termination type of the best start ("CONVERGENCE", ...)
+  std::string message;      // Ceres message, or why the fit is not usable
+  int iterations = 0;       // of the best start
+  int starts = 0;           // starts tried
+  int starts_converged = 0;
+};
+
+// JSON of the outcome: termination, usable, message, iterations, starts, starts_converged.
+nlohmann::json outcome_to_json(const FitOutcome& o);
+
 struct ParameterEstimate {
   std::string name;
   double value = 0.0;

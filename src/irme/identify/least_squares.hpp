@@ -50,13 +50,7 @@ struct LeastSquaresProblem {
   double parameter_tolerance = 1e-10;
 };
 
-struct LeastSquaresResult {
-  bool usable = false;
-  std::string termination;
-  std::string message;
-  int iterations = 0;
-  int starts = 0;
-  int starts_converged = 0;
+struct LeastSquaresResult : FitOutcome {
   std::vector<double> parameters;  // reported parameterisation (exp() applied to log ones)
   std::vector<double> internal;    // fitted parameterisation
   std::vector<double> residuals;

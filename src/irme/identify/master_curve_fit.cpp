@@ -155,12 +155,7 @@ MasterCurveFitSummary fit_master_curve(const FrequencySweep& sweep, const Master
   const LeastSquaresResult r = solve_multistart(problem, starts);
 
   MasterCurveFitSummary s;
-  s.starts = r.starts;
-  s.starts_converged = r.starts_converged;
-  s.termination = r.termination;
-  s.message = r.message;
-  s.iterations = r.iterations;
-  s.usable = r.usable;
+  static_cast<FitOutcome&>(s) = r;
   s.curve.delta = r.parameters[0];
   s.curve.alpha = r.parameters[1];
   s.curve.beta = r.parameters[2];
@@ -186,12 +181,7 @@ nlohmann::json MasterCurveFitSummary::to_json() const {
   j["method"] = "bounded Levenberg-Marquardt least squares on log10 E (MPa), multi-start (Ceres Solver)";
   j["fitted"] = {"delta", "alpha", "beta", "gamma", "aT"};
   j["fixed"] = {{"A", curve.A}, {"VTS", curve.VTS}, {"reference_temperature_C", curve.reference_temperature_C}};
-  j["termination"] = termination;
-  j["usable"] = usable;
-  j["message"] = message;
-  j["iterations"] = iterations;
-  j["starts"] = starts;
-  j["starts_converged"] = starts_converged;
+  j.update(outcome_to_json(*this));
   j.update(statistics_to_json(statistics, "_log10"));
   return j;
 }

@@ -37,13 +37,7 @@ struct MasterCurveFitOptions {
   void validate() const;
 };
 
-struct MasterCurveFitSummary {
-  bool usable = false;           // the best start converged to a finite optimum
-  std::string termination;       // Ceres termination type of the best start ("CONVERGENCE", ...)
-  std::string message;           // Ceres message, or why the fit is not usable
-  int iterations = 0;            // of the best start
-  int starts = 0;                // starts tried
-  int starts_converged = 0;
+struct MasterCurveFitSummary : FitOutcome {  // usable, termination, message, iterations, starts
   materials::MasterCurve curve;  // fitted (with the options' A, VTS, reference, convention)
   FitStatistics statistics;      // residuals in log10 MPa; parameters delta, alpha, beta, gamma, aT
   std::vector<double> residuals_log10;  // measured − fitted, per point

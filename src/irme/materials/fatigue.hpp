@@ -40,6 +40,9 @@ struct FatigueParameters {
 inline FatigueParameters<double> fatigue_parameters(const FatigueModel& m) {
   return {m.A, m.alpha0, m.alpha1, m.beta, m.gamma, m.delta, m.strain_ref_microstrain, m.E_ref_MPa};
 }
+inline FatigueModel fatigue_model(const FatigueParameters<double>& f) {
+  return {f.A, f.alpha0, f.alpha1, f.beta, f.gamma, f.delta, f.strain_ref_microstrain, f.E_ref_MPa};
+}
 
 // Damage exponent a = exp(α0 + α1·T).
 template <class T>
