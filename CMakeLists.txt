@@ -21,12 +21,24 @@ find_package(fmt REQUIRED)
 
 include(cmake/irme_module.cmake)
 
+# Under AddressSanitizer Eigen stops trusting glibc's 16-byte-aligned malloc and frees through
+# its own aligned allocator (Eigen/src/Core/util/Memory.h tests __SANITIZE_ADDRESS__). Debian's
+# libceres.a is built without the sanitizer and carries its own copies of Eigen's inline
+# functions (PlainObjectBase::resize, ...); the linker may take those for ours, so one VectorXd
+# would be allocated by plain malloc and freed by the sanitized aligned free: a
+# heap-buffer-overflow report on correct code. A sanitized or fuzzing build therefore keeps
+# Eigen's normal glibc allocation, the same as libceres.a's.
+macro(irme_match_eigen_allocation_to_ceres)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endmacro()
+
 # Sanitizers for the whole build (scripts/test.sh builds build-asan with "address;undefined").
 set(IRME_SANITIZERS "" CACHE STRING "Sanitizers for every target, e.g. \"address;undefined\" (empty: none)")
 if(IRME_SANITIZERS)
   list(JOIN IRME_SANITIZERS "," irme_sanitize)
   add_compile_options(-fsanitize=${irme_sanitize} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${irme_sanitize})
+  irme_match_eigen_allocation_to_ceres()
 endif()
 # libFuzzer targets under fuzz/ (clang only): every library is instrumented for the fuzzer and
 # built with AddressSanitizer and UndefinedBehaviorSanitizer. See CONTRIBUTING.md, "Fuzzing".
@@ -37,6 +49,7 @@ if(IRME_BUILD_FUZZERS)
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g)
   add_link_options(-fsanitize=address,undefined)
+  irme_match_eigen_allocation_to_ceres()
 endif()
 
 add_subdirectory(src/irme)

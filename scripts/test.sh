@@ -30,11 +30,12 @@ if [ "${IRME_SKIP_ASAN:-0}" != 1 ]; then
         -DIRME_BUILD_BENCHMARKS=OFF -DIRME_BUILD_EXAMPLES=OFF -DIRME_BUILD_PYTHON=OFF >/dev/null
   cmake --build build-asan -j"$(nproc)"
   # The packaging test installs and builds a consumer project: nothing a sanitizer adds to. The
-  # MPI batch test runs OpenMPI's own start-up under LeakSanitizer, which reports OpenMPI's
-  # allocations, not irme's; the batch logic it drives is tested under the sanitizers serially.
-  # KNOWN DEFECT, left out until fixed: AddressSanitizer reports a heap-buffer-overflow in
-  # irme::climate::ConductionModel's constructor (conduction.cpp) on the `irme temperatures` paths
-  # of TemperaturesCli.* (the library's climate tests and the design runs pass under it).
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -E '^(packaging\.|batch\.mpi$|TemperaturesCli\.)'
+  # MPI batch test runs with leak detection off: LeakSanitizer reports OpenMPI's own start-up
+  # allocations (libmpi and its plugins), not irme's; AddressSanitizer and UBSan still watch it.
+  export ASAN_OPTIONS=abort_on_error=1:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1
+  ASAN_OPTIONS=$ASAN_OPTIONS:detect_leaks=1 \
+    ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -E '^(packaging\.|batch\.mpi$)'
+  if ctest --test-dir build-asan -N -R '^batch\.mpi$' | grep -q 'batch.mpi'; then
+    ASAN_OPTIONS=$ASAN_OPTIONS:detect_leaks=0 ctest --test-dir build-asan --output-on-failure -R '^batch\.mpi$'
+  fi
 fi
