@@ -19,14 +19,19 @@ class InputError : public std::runtime_error {
   // `where` names the field (a JSON pointer such as "/layers/2/poisson"), the CLI option
   // ("--temperature") or the file location ("fatigue.csv:17"); `message` says what is wrong,
   // including the offending value. what() is "<where>: <message>".
-  InputError(std::string where, const std::string& message)
+  InputError(std::string where, std::string message)
       : std::runtime_error(where.empty() ? message : where + ": " + message),
-        where_(std::move(where)) {}
+        where_(std::move(where)),
+        message_(std::move(message)) {}
 
   const std::string& where() const noexcept { return where_; }
+  // What is wrong, without the location (so a caller can name another location or add context
+  // without parsing what()).
+  const std::string& message() const noexcept { return message_; }
 
  private:
   std::string where_;
+  std::string message_;
 };
 
 // A numerical outcome that cannot be reported as a number (an overflow, a non-finite result

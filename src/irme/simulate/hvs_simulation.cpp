@@ -49,9 +49,7 @@ namespace {
 // values (an unbound modulus that overflows under a huge load_exponent, say). Its pointer names a
 // computed value ("/layers/2/modulus"), not a key of the project file: say so, and when.
 [[noreturn]] void rethrow_computed(const InputError& e, const std::string& when, const std::string& where = "") {
-  std::string message = e.what();
-  if (!e.where().empty() && message.rfind(e.where() + ": ", 0) == 0) message.erase(0, e.where().size() + 2);
-  throw InputError(where.empty() ? e.where() : where, when + ", computed from the project: " + message);
+  throw InputError(where.empty() ? e.where() : where, when + ", computed from the project: " + e.message());
 }
 
 }  // namespace
