@@ -1,6 +1,6 @@
 # One library per concern; dependencies run one way:
 #   core <- io <- report
-#   core <- response, core <- materials
+#   core <- materials <- response (the interface reader)
 #   materials <- identify ; response + materials + io <- simulate
 #   core + io <- climate
 #   core + io <- traffic
@@ -8,7 +8,7 @@ irme_module(core DEPS nlohmann_json::nlohmann_json fmt::fmt)
 irme_module(io DEPS irme::core)
 irme_module(report DEPS irme::core irme::io)
 target_compile_definitions(irme_report PRIVATE IRME_VERSION="${PROJECT_VERSION}")
-irme_module(response DEPS irme::core irme::io Eigen3::Eigen)
+irme_module(response DEPS irme::core irme::io irme::materials Eigen3::Eigen)
 irme_module(materials DEPS irme::core irme::io)
 irme_module(identify DEPS irme::materials irme::io irme::report Ceres::ceres Eigen3::Eigen)
 irme_module(climate DEPS irme::core irme::io Eigen3::Eigen)

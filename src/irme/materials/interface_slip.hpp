@@ -15,8 +15,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <utility>
 #include <vector>
+
+#include <nlohmann/json_fwd.hpp>
 
 namespace irme::materials {
 
@@ -29,6 +32,14 @@ struct InterfaceSpec {
   double k_Pa_per_m = 0.0;                          // spring
   std::vector<std::pair<double, double>> table;     // slip table: (ESAL, k Pa/m), ESAL ascending
 };
+
+// The one reader of an "interface_below" value, for respond, HVS and design files alike:
+//   "bonded" | "frictionless"
+//   {"shear_spring": k}                        a Goodman spring, k >= 0 (Pa/m or a unit string)
+//   {"type": "bonded"} | {"type": "frictionless"} | {"type": "spring", "k": k}
+//   {"type": "slip_table", "points": [[esal, k], ...]}   ESAL >= 0 increasing, k > 0
+// Throws InputError naming `where` (or the member below it) and the value.
+InterfaceSpec read_interface(const nlohmann::json& value, const std::string& where);
 
 // Interpolated k (Pa/m) of a slip table at cumulative ESAL.
 inline double slip_table_k(const std::vector<std::pair<double, double>>& table, double esal) {

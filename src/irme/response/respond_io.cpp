@@ -11,6 +11,7 @@
 #include "irme/core/ranges.hpp"
 #include "irme/io/csv.hpp"
 #include "irme/io/json_input.hpp"
+#include "irme/materials/interface_slip.hpp"
 
 namespace irme::response {
 
@@ -47,24 +48,18 @@ double positive_quantity(const json& obj, const char* key, const Dimension& dim,
   return v;
 }
 
+// The shared interface reader (materials::read_interface); a static response has no traffic, so
+// a slip table (k over cumulative ESAL) has no meaning here.
 Interface parse_interface(const json& v, const std::string& where) {
-  if (v.is_string()) {
-    const std::string s = v.get<std::string>();
-    if (s == "bonded") return Interface::bonded();
-    if (s == "frictionless") return Interface::frictionless();
-    throw InputError(where, "unknown interface '" + s +
-                                "'; expected \"bonded\", \"frictionless\" or {\"shear_spring\": k}");
+  const materials::InterfaceSpec spec = materials::read_interface(v, where);
+  switch (spec.kind) {
+    case materials::InterfaceKind::bonded: return Interface::bonded();
+    case materials::InterfaceKind::frictionless: return Interface::frictionless();
+    case materials::InterfaceKind::spring: return Interface::shear_spring(spec.k_Pa_per_m);
+    case materials::InterfaceKind::slip_table: break;
   }
-  if (v.is_object()) {
-    io::check_keys(v, {"shear_spring"}, where);
-    const double k = io::quantity(v, "shear_spring", Dimension::spring_Pa_per_m, where);
-    if (!(k >= 0.0)) {
-      throw InputError(child_pointer(where, "shear_spring"),
-                       "shear spring stiffness must be >= 0 (Pa/m), got " + show(k));
-    }
-    return Interface::shear_spring(k);
-  }
-  throw InputError(where, "expected \"bonded\", \"frictionless\" or {\"shear_spring\": k}, got " + v.dump());
+  throw InputError(where, "a slip table (k over cumulative ESAL) needs traffic; a response takes \"bonded\", "
+                          "\"frictionless\" or a spring");
 }
 
 Layer parse_layer(const json& L, const std::string& w, bool last) {

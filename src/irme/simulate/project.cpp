@@ -55,53 +55,6 @@ int integer_field(const json& object, std::string_view key, const std::string& w
 constexpr int kMaxWanderPositions = 1000;
 constexpr int kMaxIncrementsPerHour = 1000;
 
-InterfaceSpec parse_interface(const json& v, const std::string& where) {
-  InterfaceSpec spec;
-  if (v.is_string()) {
-    const auto s = v.get<std::string>();
-    if (s == "bonded") return spec;
-    if (s == "frictionless") {
-      spec.kind = InterfaceKind::frictionless;
-      return spec;
-    }
-    throw InputError(where, "expected \"bonded\", \"frictionless\" or an object, got " + v.dump());
-  }
-  check_keys(v, {"type", "k", "points"}, where);
-  const std::string type = io::string_field(v, "type", where);
-  if (type == "bonded" || type == "frictionless") {
-    check_keys(v, {"type"}, where);
-    spec.kind = type == "bonded" ? InterfaceKind::bonded : InterfaceKind::frictionless;
-  } else if (type == "spring") {
-    check_keys(v, {"type", "k"}, where);
-    spec.kind = InterfaceKind::spring;
-    spec.k_Pa_per_m = quantity(v, "k", Dimension::spring_Pa_per_m, where);
-    if (!(spec.k_Pa_per_m >= 0.0)) throw InputError(child_pointer(where, "k"), "must be >= 0, got " + v["k"].dump());
-  } else if (type == "slip_table") {
-    check_keys(v, {"type", "points"}, where);
-    spec.kind = InterfaceKind::slip_table;
-    const std::string pw = child_pointer(where, "points");
-    auto it = v.find("points");
-    if (it == v.end()) throw InputError(pw, "missing required field");
-    if (!it->is_array() || it->empty()) throw InputError(pw, "expected a non-empty array of [esal, k] pairs, got " + it->dump());
-    for (std::size_t i = 0; i < it->size(); ++i) {
-      const auto& p = (*it)[i];
-      const std::string w = child_pointer(pw, i);
-      if (!p.is_array() || p.size() != 2) throw InputError(w, "expected [esal, k], got " + p.dump());
-      const double esal = quantity_value(p[0], Dimension::dimensionless, child_pointer(w, 0));
-      const double k = quantity_value(p[1], Dimension::spring_Pa_per_m, child_pointer(w, 1));
-      if (esal < 0.0) throw InputError(child_pointer(w, 0), "ESAL must be >= 0, got " + p[0].dump());
-      if (!(k > 0.0)) throw InputError(child_pointer(w, 1), "k must be > 0 (log-linear table), got " + p[1].dump());
-      if (!spec.table.empty() && !(esal > spec.table.back().first))
-        throw InputError(child_pointer(w, 0), "ESAL values must increase, got " + p[0].dump());
-      spec.table.emplace_back(esal, k);
-    }
-  } else {
-    throw InputError(child_pointer(where, "type"),
-                     "expected bonded, frictionless, spring or slip_table, got \"" + type + "\"");
-  }
-  return spec;
-}
-
 LayerSpec parse_layer(const json& v, const std::string& where, bool last, const std::filesystem::path& dir,
                       std::vector<std::filesystem::path>& inputs) {
   io::require_object(v, where);
@@ -176,7 +129,7 @@ LayerSpec parse_layer(const json& v, const std::string& where, bool last, const 
   }
   if (!last) {
     auto it = v.find("interface_below");
-    if (it != v.end()) layer.interface_below = parse_interface(*it, child_pointer(where, "interface_below"));
+    if (it != v.end()) layer.interface_below = materials::read_interface(*it, child_pointer(where, "interface_below"));
   }
   return layer;
 }
