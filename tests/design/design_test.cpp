@@ -177,3 +177,4 @@ TEST(DesignAging, AgingStiffensTheAsphaltWithinTheSanityWindow) {
 }
 
 }  // namespace
+

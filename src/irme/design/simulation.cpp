@@ -428,13 +428,13 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
             try {
               responders.push_back(std::make_unique<engine::GroupResponder>(st, stations, geometry, offsets, refs[r], tr.geometry.tyre_pressure_Pa));
             } catch (const InputError& e) {
-              throw InputError(e.where(), std::string("in the strain model of the design run, computed from the project: ") + e.what());
+              throw InputError(e.where(), std::string("in the strain model of the design run, computed from the project: ") + e.message());
             }
           }
           try {
             responders[r]->solve(st, strains[r]);
           } catch (const InputError& e) {
-            throw InputError(e.where(), where(std::string("the structure computed from the project: ") + e.what()));
+            throw InputError(e.where(), where(std::string("the structure computed from the project: ") + e.message()));
           }
           ++result.solves;
           logs[r].resize(strains[r].size());
