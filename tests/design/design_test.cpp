@@ -177,4 +177,3 @@ TEST(DesignAging, AgingStiffensTheAsphaltWithinTheSanityWindow) {
 }
 
 }  // namespace
-
