@@ -100,8 +100,8 @@ TEST(Temperature, ConstantDailyCycleAndTable) {
   EXPECT_NEAR(temperature_C(d, 0.1, 15.0 + 24.0 / (2.0 * M_PI)), 20.0 + 4.0 * std::exp(-1.0), 1e-12);  // lag z/d
   TemperatureSpec t;
   t.kind = TemperatureSpec::Kind::table;
-  t.table_hours = {0.0, 2.0};
-  t.table_profiles = {{{0.0, 20.0}, {0.2, 18.0}}, {{0.0, 24.0}, {0.2, 20.0}}};
+  t.table.hours = {0.0, 2.0};
+  t.table.profiles = {{{0.0, 20.0}, {0.2, 18.0}}, {{0.0, 24.0}, {0.2, 20.0}}};
   EXPECT_NEAR(temperature_C(t, 0.1, 0.0), 19.0, 1e-12);
   EXPECT_NEAR(temperature_C(t, 0.1, 1.0), 20.5, 1e-12);  // mean of 19 and 22
   EXPECT_NEAR(temperature_C(t, 0.5, 2.0), 20.0, 1e-12);  // constant below the deepest point

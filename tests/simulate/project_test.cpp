@@ -136,7 +136,7 @@ TEST(Project, TemperatureFileMustCoverTheTest) {
   }
   d["traffic"]["phases"] = json::array({{{"wheel_load", "40 kN"}, {"repetitions", 1000000}, {"repetitions_per_hour", 1000}}});
   const Project p = parse_project(d, dir);  // 1000 hours: covered
-  EXPECT_EQ(p.temperature.table_hours.size(), 2u);
+  EXPECT_EQ(p.temperature.table.hours.size(), 2u);
 }
 
 TEST(Project, TrafficAndTemperatureFiles) {
@@ -159,8 +159,8 @@ TEST(Project, TrafficAndTemperatureFiles) {
   EXPECT_EQ(p.traffic.hours[0].repetitions, 900);
   EXPECT_EQ(p.traffic.hours[1].repetitions, 0);
   EXPECT_DOUBLE_EQ(p.traffic.hours[2].wheel_load_N, 100e3);
-  ASSERT_EQ(p.temperature.table_hours.size(), 2u);
-  EXPECT_EQ(p.temperature.table_profiles[1].back(), std::make_pair(0.2, 18.0));
+  ASSERT_EQ(p.temperature.table.hours.size(), 2u);
+  EXPECT_EQ(p.temperature.table.profiles[1].back(), std::make_pair(0.2, 18.0));
   {
     std::ofstream f(dir / "traffic.csv");
     f << "hour,repetitions,load_kN\n0,900,40\n2,1100,100\n";

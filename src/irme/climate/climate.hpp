@@ -114,6 +114,29 @@ struct CalendarHour {
 CalendarHour standard_calendar(std::size_t hour);
 
 // ---------------------------------------------------------------------------------------------
+// A table of temperatures at depth: the one reader and interpolation of CSV files
+// `hour,depth_m,temperature_C`, shared by the climate object's `temperatures_at_depth` and the HVS
+// project's {"temperature": {"file": ...}} (irme simulate, calibrate, design). Hours (≥ 0, not
+// necessarily whole, not necessarily evenly spaced) and depths (m, ≥ 0) in any row order; each
+// listed hour has its own set of depths (at least one).
+struct DepthTemperatureTable {
+  std::string source;                                           // the file, for messages
+  std::vector<double> hours;                                    // distinct, ascending
+  std::vector<std::vector<std::pair<double, double>>> profiles;  // per hour: (depth_m, °C), depth ascending
+
+  // °C at `depth_m` and time `hour`: linear in depth within each listed hour's profile (constant
+  // above its shallowest and below its deepest depth), then linear in time between the two listed
+  // hours around `hour` (constant before the first and after the last).
+  double at(double hour, double depth_m) const;
+};
+
+// Reads a table. Throws InputError("<file>:<line>", ...) naming the column and the value for a
+// cell that is not a finite number, an hour or depth < 0, a temperature at or below absolute zero,
+// a repeated (hour, depth) pair; InputError(<file>, ...) for a missing column or a file without
+// rows.
+DepthTemperatureTable read_depth_temperature_table(const std::filesystem::path& path);
+
+// ---------------------------------------------------------------------------------------------
 // The top-level "climate" object of a project.
 struct ClimateSpec {
   enum class Source { weather, surface_temperatures, temperatures_at_depth };
@@ -134,12 +157,10 @@ struct ClimateSpec {
   // mean.
   std::vector<double> surface_C;
 
-  // source == temperatures_at_depth: CSV hour,depth_m,temperature_C used as is (as the HVS
-  // project's table): linear in depth within an hour (constant beyond its depths), linear in
-  // time between listed hours; a table from hour 0 to 8760·k − 1 repeats every 8760·k hours,
-  // any other table must cover every reported hour.
-  std::vector<double> table_hours;                                     // ascending
-  std::vector<std::vector<std::pair<double, double>>> table_profiles;  // (depth_m, °C) ascending
+  // source == temperatures_at_depth: the table used as is (DepthTemperatureTable::at); a table
+  // of every whole hour 0 .. 8760·k − 1 repeats every 8760·k hours, any other table must cover
+  // every reported hour.
+  DepthTemperatureTable depth_table;
 
   std::vector<std::filesystem::path> input_files;  // files read (for ensure_not_input)
 

@@ -243,27 +243,6 @@ std::vector<double> read_surface_file(const std::filesystem::path& path) {
   return out;
 }
 
-void read_depth_table(const std::filesystem::path& path, ClimateSpec& s) {
-  const io::CsvTable t = io::read_csv(path);
-  const std::size_t ch = t.require_column("hour"), cd = t.require_column("depth_m"),
-                    ct = t.require_column("temperature_C");
-  std::map<double, std::map<double, double>> rows;
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    const double h = t.number(r, ch);
-    if (h < 0.0) throw InputError(t.where(r), "column 'hour': must be >= 0, got \"" + t.cell(r, ch) + "\"");
-    const double d = t.number(r, cd);
-    if (d < 0.0) throw InputError(t.where(r), "column 'depth_m': must be >= 0, got \"" + t.cell(r, cd) + "\"");
-    const double T = t.number(r, ct);
-    above_absolute_zero(t, r, ct, T);
-    if (!rows[h].emplace(d, T).second) throw InputError(t.where(r), "duplicate hour and depth");
-  }
-  if (rows.empty()) throw InputError(t.source, "has no rows");
-  for (auto& [h, prof] : rows) {
-    s.table_hours.push_back(h);
-    s.table_profiles.emplace_back(prof.begin(), prof.end());
-  }
-}
-
 }  // namespace
 
 ClimateSpec read_climate(const json& v, const std::filesystem::path& dir, const std::string& where) {
@@ -313,7 +292,7 @@ ClimateSpec read_climate(const json& v, const std::filesystem::path& dir, const 
       s.source = ClimateSpec::Source::temperatures_at_depth;
       s.file = source_file(v, "temperatures_at_depth", dir, where);
       naming_field(child_pointer(where, "temperatures_at_depth"), [&] {
-        read_depth_table(s.file, s);
+        s.depth_table = read_depth_temperature_table(s.file);
         return 0;
       });
     }

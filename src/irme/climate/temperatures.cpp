@@ -12,16 +12,6 @@
 namespace irme::climate {
 namespace {
 
-double profile_at(const std::vector<std::pair<double, double>>& prof, double z) {
-  if (z <= prof.front().first) return prof.front().second;
-  if (z >= prof.back().first) return prof.back().second;
-  auto it = std::upper_bound(prof.begin(), prof.end(), z,
-                             [](double d, const std::pair<double, double>& p) { return d < p.first; });
-  const auto& hi = *it;
-  const auto& lo = *(it - 1);
-  return lo.second + (z - lo.first) / (hi.first - lo.first) * (hi.second - lo.second);
-}
-
 std::vector<CalendarHour> year_calendar(const ClimateSpec& spec) {
   std::vector<CalendarHour> c(kHoursPerYear);
   for (std::size_t h = 0; h < c.size(); ++h) {
@@ -90,32 +80,22 @@ TemperatureHistory compute_temperatures(const std::vector<ThermalLayer>& layers,
   std::vector<double> values(hours * nd);
 
   if (spec.source == ClimateSpec::Source::temperatures_at_depth) {
-    const auto& th = spec.table_hours;
+    const auto& table = spec.depth_table;
+    const auto& th = table.hours;
     const double last = th.back();
+    // Every whole hour 0 .. 8760·k − 1 listed (sizes compared as doubles: a huge last hour
+    // must not reach an integer conversion).
     const bool whole_years = th.front() == 0.0 && std::fmod(last + 1.0, double(kHoursPerYear)) == 0.0 &&
-                             th.size() == static_cast<std::size_t>(last + 1.0);
+                             double(th.size()) == last + 1.0;
     if (!whole_years && double(hours - 1) > last)
       throw InputError(spec.file.string(),
                        fmt::format("covers hours {} to {} but the run reports hours 0 to {} (a table of whole "
                                    "years, hours 0 .. 8760*k-1, repeats)",
                                    th.front(), last, hours - 1));
-    const std::size_t period = whole_years ? static_cast<std::size_t>(last + 1.0) : hours;
+    const std::size_t period = whole_years ? th.size() : hours;
     for (std::size_t h = 0; h < hours; ++h) {
       const double t = double(h % period);
-      for (std::size_t d = 0; d < nd; ++d) {
-        double T;
-        if (t <= th.front())
-          T = profile_at(spec.table_profiles.front(), depths[d]);
-        else if (t >= last)
-          T = profile_at(spec.table_profiles.back(), depths[d]);
-        else {
-          const std::size_t i = static_cast<std::size_t>(std::upper_bound(th.begin(), th.end(), t) - th.begin());
-          const double w = (t - th[i - 1]) / (th[i] - th[i - 1]);
-          T = (1.0 - w) * profile_at(spec.table_profiles[i - 1], depths[d]) +
-              w * profile_at(spec.table_profiles[i], depths[d]);
-        }
-        values[h * nd + d] = T;
-      }
+      for (std::size_t d = 0; d < nd; ++d) values[h * nd + d] = table.at(t, depths[d]);
     }
     return TemperatureHistory(std::move(depths), hours, std::move(values), year_calendar(spec));
   }

@@ -268,12 +268,12 @@ DesignProject parse_design_project(const json& doc, const std::filesystem::path&
   // A hand-given table must cover every hour the run looks up.
   if (p.temperature.kind == TemperatureInput::Kind::simulate_spec &&
       p.temperature.spec.kind == simulate::TemperatureSpec::Kind::table) {
-    const auto& h = p.temperature.spec.table_hours;
+    const auto& h = p.temperature.spec.table.hours;
     const double need = double((p.life_days() + 1) * 24 - 1);
     if (h.front() > 0.0 || h.back() < need)
       throw InputError("/temperature/file", fmt::format("\"{}\" covers hours {} to {} but the design life ({} days from {}) needs "
                                                         "hours 0 to {} (hour 0 = 00:00-01:00 of the start date)",
-                                                        p.temperature.spec.table_source, io::format_number(h.front()),
+                                                        p.temperature.spec.table.source, io::format_number(h.front()),
                                                         io::format_number(h.back()), p.life_days(), format_date(p.time.start),
                                                         io::format_number(need)));
   }

@@ -122,9 +122,10 @@ std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const 
     return std::make_shared<ClimateTemperatures>(std::move(history), offset);
   }
   auto spec = std::make_shared<simulate::TemperatureSpec>(p.temperature.spec);
-  const std::int64_t hours = spec->kind == simulate::TemperatureSpec::Kind::table
-                                 ? static_cast<std::int64_t>(spec->table_hours.back()) + 1
-                                 : std::numeric_limits<std::int64_t>::max();
+  // A table's last hour may be any finite number (it covers the life; checked when read): only
+  // one that fits converts to an hour count.
+  const double last = spec->kind == simulate::TemperatureSpec::Kind::table ? spec->table.hours.back() : 1e300;
+  const std::int64_t hours = last < 1e15 ? static_cast<std::int64_t>(last) + 1 : std::numeric_limits<std::int64_t>::max();
   return std::make_shared<engine::FunctionTemperatures>(std::shared_ptr<const void>(spec), &spec_temperature, hours);
 }
 

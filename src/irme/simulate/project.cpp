@@ -330,28 +330,7 @@ TemperatureSpec parse_temperature(const json& v, const std::string& where, const
     const auto path = resolve(dir, io::string_field(v, "file", where));
     if (!std::filesystem::exists(path)) throw InputError(fw, "temperature file not found: \"" + path.string() + "\"");
     inputs.push_back(path);
-    s.table_source = path.string();
-    const auto table = io::read_csv(path);
-    const auto ch = table.require_column("hour");
-    const auto cd = table.require_column("depth_m");
-    const auto ct = table.require_column("temperature_C");
-    std::map<double, std::map<double, double>> rows;
-    for (std::size_t r = 0; r < table.rows.size(); ++r) {
-      const double d = table.number(r, cd);
-      if (d < 0.0) throw InputError(table.where(r), "column 'depth_m': must be >= 0, got " + table.cell(r, cd));
-      const double T = table.number(r, ct);
-      if (!(T > -273.15)) {
-        throw InputError(table.where(r), "column 'temperature_C': must be above absolute zero (-273.15), got " +
-                                             table.cell(r, ct));
-      }
-      auto [it, fresh] = rows[table.number(r, ch)].emplace(d, T);
-      if (!fresh) throw InputError(table.where(r), "duplicate hour and depth");
-    }
-    if (rows.empty()) throw InputError(fw, "temperature file has no rows: \"" + path.string() + "\"");
-    for (auto& [h, prof] : rows) {
-      s.table_hours.push_back(h);
-      s.table_profiles.emplace_back(prof.begin(), prof.end());
-    }
+    s.table = climate::read_depth_temperature_table(path);
   }
   return s;
 }
@@ -439,10 +418,10 @@ SimulationSettings parse_settings(const json& v, const std::string& where) {
 
 void check_temperature_coverage(const Project& p) {
   if (p.temperature.kind != TemperatureSpec::Kind::table) return;
-  const auto& h = p.temperature.table_hours;
+  const auto& h = p.temperature.table.hours;
   const double last = double(p.hours()) - 1.0;
   if (h.front() > 0.0 || h.back() < last)
-    throw InputError("/temperature/file", "\"" + p.temperature.table_source + "\" covers hours " + io::format_number(h.front()) +
+    throw InputError("/temperature/file", "\"" + p.temperature.table.source + "\" covers hours " + io::format_number(h.front()) +
                                               " to " + io::format_number(h.back()) + " but the test runs from hour 0 to " +
                                               io::format_number(last));
 }

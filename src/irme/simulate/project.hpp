@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "irme/climate/climate.hpp"
 #include "irme/materials/fatigue.hpp"
 #include "irme/materials/interface_slip.hpp"
 #include "irme/materials/unbound.hpp"
@@ -83,11 +84,9 @@ struct TemperatureSpec {
   double amplitude_C = 0.0;
   double peak_hour = 15.0;
   double damping_depth_m = 0.15;
-  // table: rows (hour, depth_m, temperature_C); hours ascending, same depth set per hour not
-  // required (each hour is interpolated in depth on its own depths).
-  std::vector<double> table_hours;                          // distinct hours, ascending
-  std::vector<std::vector<std::pair<double, double>>> table_profiles;  // per hour: (depth, T) ascending
-  std::string table_source;
+  // table: rows (hour, depth_m, temperature_C), read and interpolated by the climate module's one
+  // temperature-table reader (climate::read_depth_temperature_table; each hour has its own depths).
+  climate::DepthTemperatureTable table;
 };
 
 struct Measurements {

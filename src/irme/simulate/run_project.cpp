@@ -160,8 +160,8 @@ nlohmann::ordered_json project_inputs_json(const Project& p) {
       break;
     case TemperatureSpec::Kind::table:
       climate["temperature"] = "table";
-      climate["file"] = t.table_source;
-      climate["hours"] = t.table_hours.size();
+      climate["file"] = t.table.source;
+      climate["hours"] = t.table.hours.size();
       break;
   }
   nlohmann::ordered_json j;
