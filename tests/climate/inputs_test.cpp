@@ -126,3 +126,43 @@ TEST(ClimateInputs, CalendarAndDepthInterpolation) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 11 (fuzz_weather_csv): a finite value far outside the physical range (an air temperature
+// of 1e300 C: T^4 overflows; GHI 1e300) passed the reader and made the surface balance non-finite;
+// a deep temperature of 1e300 C did the same. Each is refused naming file:line, column and value.
+TEST(ClimateInputs, ValuesOutsideThePhysicalRangesAreRefusedNamingFileLine) {
+  const fs::path dir = fs::temp_directory_path() / ("irme_climate_ranges_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto weather_error = [&](int bad_row, irme::test::WeatherRow bad) {
+    std::ofstream(dir / "w.csv") << irme::test::synthetic_weather([&](int r) {
+      return r == bad_row ? bad : irme::test::WeatherRow{15.0, 2.0, 300.0, 5.0};
+    });
+    return message_of([&] { read_climate(json::parse(R"j({"weather": "w.csv"})j"), dir, "/climate"); });
+  };
+  const std::string w = "/climate/weather: " + (dir / "w.csv").string();
+  EXPECT_EQ(weather_error(3, {1e300, 2.0, 300.0, 5.0}),
+            w + ":5: column 'dry_bulb_C': an air temperature must be -100 to 70 C, got \"1.0000000000000001e+300\"");
+  EXPECT_EQ(weather_error(0, {70.5, 2.0, 300.0, 5.0}),
+            w + ":2: column 'dry_bulb_C': an air temperature must be -100 to 70 C, got \"70.5\"");
+  EXPECT_EQ(weather_error(8759, {15.0, 1e300, 300.0, 5.0}),
+            w + ":8761: column 'wind_speed_mps': wind speed must be 0 to 100 m/s, got \"1.0000000000000001e+300\"");
+  EXPECT_EQ(weather_error(1, {15.0, 2.0, 3600.0, 5.0}),
+            w + ":3: column 'ghi_Wm2': irradiance must be 0 to 2000 W/m^2, got \"3600\"");
+  EXPECT_EQ(weather_error(-1, {}), "(no exception)");  // the limits themselves are accepted
+  EXPECT_EQ(weather_error(7, {-100.0, 100.0, 2000.0, 10.0}), "(no exception)");
+  EXPECT_EQ(message_of([&] {
+              read_climate(json::parse(R"j({"weather": "w.csv", "deep_temperature_C": 1e300})j"), dir, "/climate");
+            }),
+            "/climate/deep_temperature_C: must be -100 to 70 C (a ground temperature), got 1e+300");
+  std::string surface = "hour,temperature_C\n";
+  for (int h = 0; h < 8760; ++h) surface += std::to_string(h) + (h == 4 ? ",1e300\n" : ",20\n");
+  std::ofstream(dir / "s.csv") << surface;
+  EXPECT_EQ(message_of([&] { read_climate(json::parse(R"j({"surface_temperatures": "s.csv"})j"), dir, "/climate"); }),
+            "/climate/surface_temperatures: " + (dir / "s.csv").string() +
+                ":6: column 'temperature_C': a pavement surface temperature must be -100 to 100 C, got \"1e300\"");
+  fs::remove_all(dir);
+}
+
+}  // namespace

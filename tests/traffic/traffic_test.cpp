@@ -285,6 +285,46 @@ TEST(ReadTraffic, RefusesBadInputNamingTheField) {
   EXPECT_EQ(with([](json& j) { j["groups"] = json::array(); }).rfind("/traffic/groups: ", 0), 0u);
 }
 
+// Issue 11 (fuzzing): values that are each finite but whose totals overflow (found with
+// fuzz_traffic_json: a Traffic Index of 1e300 gave infinitely many trucks a day) are refused when
+// read, naming the value, so that a design run never meets an infinite count.
+TEST(ReadTraffic, RefusesValuesWhoseTotalsAreNotFinite) {
+  const auto with = [](const std::function<void(json&)>& edit) {
+    json j = minimal();
+    edit(j);
+    return error_of(j);
+  };
+  EXPECT_EQ(with([](json& j) { j["volume"] = json::parse(R"({"traffic_index": 1e300})"); }),
+            "/traffic/volume/traffic_index: 1e+300 gives inf ESALs, 0.7330442945840965 per truck: not a finite "
+            "number of trucks per day");
+  // ESAL per truck 0.733 (by hand: 0.3·0.5^4.2 + 0.7·0.625^4.2 + 2·2·(0.75·0.375^4.2 + 0.25·0.875^4.2)).
+  // A tiny ESAL per truck (loads below the reference, a large exponent: 0.875^5300 ≈ 1e-307)
+  // asks for infinitely many trucks.
+  EXPECT_EQ(with([](json& j) {
+              j["volume"] = json::parse(R"({"traffic_index": 12})");
+              j["esal"] = json::parse(R"({"exponent": 5300})");
+            }).rfind("/traffic/volume/traffic_index: 12 gives ", 0),
+            0u);
+  EXPECT_EQ(with([](json& j) { j["esal"] = json::parse(R"({"reference_axle_load": "1 N", "exponent": 100})"); }),
+            "/traffic/groups/0: per_truck 1 x ESAL per pass inf is not a finite number of ESALs per truck (ESAL "
+            "law: reference_axle_load 1 N, exponent 100)");
+  // Each group finite (1.3e308 and 1.4e308 ESALs per truck), their sum not.
+  EXPECT_EQ(with([](json& j) {
+              j["esal"] = json::parse(R"({"reference_axle_load": "45 kN"})");
+              j["groups"][0]["per_truck"] = 1e308;
+              j["groups"][1]["per_truck"] = 4e307;
+            })
+                .rfind("/traffic/groups: the groups' ESALs per truck add up to inf", 0),
+            0u);
+  EXPECT_EQ(with([](json& j) { j["volume"]["first_year_daily_trucks"] = 1e306; }),
+            "/traffic/volume/first_year_daily_trucks: 1e+306 trucks a day (growth 0.02) do not give a finite number "
+            "of trucks, axle groups and ESALs over 100 years");
+  EXPECT_EQ(with([](json& j) { j["groups"][1]["per_truck"] = 1e301; }).rfind("/traffic/volume/first_year_daily_trucks: ", 0),
+            0u);
+  // Large but finite totals stay accepted.
+  EXPECT_EQ(with([](json& j) { j["volume"]["first_year_daily_trucks"] = 1e9; }), "no error");
+}
+
 TEST(SacramentoExample, SpectrumHasTheIssueShape) {
   const auto path = std::filesystem::path(IRME_SOURCE_DIR) / "examples" / "design-sacramento" / "traffic.json";
   std::ifstream in(path);

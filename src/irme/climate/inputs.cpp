@@ -66,6 +66,21 @@ void above_absolute_zero(const io::CsvTable& t, std::size_t r, std::size_t c, do
                                      t.cell(r, c) + "\"");
 }
 
+// Physical ranges of what the surface balance and the conduction model are given (docs/climate.md
+// "Bad input"): every value inside keeps q(T) finite with a root (T⁴ of 1e300 °C does not), and
+// values outside are unit or column mistakes (Fahrenheit, kJ/m² per hour), not weather.
+constexpr double kAirMin_C = -100.0, kAirMax_C = 70.0;  // records: -89.2 °C, 56.7 °C
+constexpr double kWindMax_mps = 100.0;
+constexpr double kGhiMax_Wm2 = 2000.0;                      // solar constant 1361 W/m²
+constexpr double kPavementMin_C = -100.0, kPavementMax_C = 100.0;
+
+void within(const io::CsvTable& t, std::size_t r, std::size_t c, double x, double lo, double hi, const char* what,
+            const char* unit) {
+  if (!(x >= lo && x <= hi))
+    throw InputError(t.where(r), fmt::format("column '{}': {} must be {} to {} {}, got \"{}\"", t.header[c], what, lo,
+                                             hi, unit, t.cell(r, c)));
+}
+
 const std::vector<std::string> kWeatherColumns{"month",          "day",     "hour_ending_lst",   "dry_bulb_C",
                                                "wind_speed_mps", "ghi_Wm2", "total_cloud_tenths"};
 
@@ -179,14 +194,17 @@ Weather read_weather(const std::filesystem::path& path, const std::map<std::stri
     }
     h.air_C = t.number(r, ct);
     above_absolute_zero(t, r, ct, h.air_C);
+    within(t, r, ct, h.air_C, kAirMin_C, kAirMax_C, "an air temperature", "C");
     h.wind_m_per_s = t.number(r, cw);
     if (h.wind_m_per_s < 0.0)
       throw InputError(t.where(r),
                        "column '" + t.header[cw] + "': wind speed must be >= 0, got \"" + t.cell(r, cw) + "\"");
+    within(t, r, cw, h.wind_m_per_s, 0.0, kWindMax_mps, "wind speed", "m/s");
     h.ghi_W_per_m2 = t.number(r, cg);
     if (h.ghi_W_per_m2 < 0.0)
       throw InputError(t.where(r),
                        "column '" + t.header[cg] + "': irradiance must be >= 0, got \"" + t.cell(r, cg) + "\"");
+    within(t, r, cg, h.ghi_W_per_m2, 0.0, kGhiMax_Wm2, "irradiance", "W/m^2");
     h.cloud_tenths = t.number(r, cc);
     if (!(h.cloud_tenths >= 0.0 && h.cloud_tenths <= 10.0))
       throw InputError(
@@ -234,6 +252,7 @@ std::vector<double> read_surface_file(const std::filesystem::path& path) {
                                                out.size(), t.cell(r, ch)));
     const double T = t.number(r, ct);
     above_absolute_zero(t, r, ct, T);
+    within(t, r, ct, T, kPavementMin_C, kPavementMax_C, "a pavement surface temperature", "C");
     out.push_back(T);
   }
   if (out.empty() || out.size() % kHoursPerYear != 0)
@@ -313,6 +332,10 @@ ClimateSpec read_climate(const json& v, const std::filesystem::path& dir, const 
     if (!(*t > -273.15))
       throw InputError(child_pointer(where, "deep_temperature_C"),
                        "must be above absolute zero (-273.15 C), got " + v["deep_temperature_C"].dump());
+    if (!(*t >= kAirMin_C && *t <= kAirMax_C))
+      throw InputError(child_pointer(where, "deep_temperature_C"),
+                       fmt::format("must be {} to {} C (a ground temperature), got {}", kAirMin_C, kAirMax_C,
+                                   v["deep_temperature_C"].dump()));
     s.deep_temperature_C = *t;
   }
   if (auto y = v.find("spin_up_years"); y != v.end()) {

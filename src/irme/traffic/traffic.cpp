@@ -369,6 +369,45 @@ AxleGroup read_group(const json& g, const std::string& where) {
   return grp;
 }
 
+// Each value may be finite and still make the totals a design run computes overflow (per_truck
+// 1e300, an ESAL exponent of 1e4, a Traffic Index of 1e40): refused here, naming the value, over
+// the longest design life a project allows (100 years) and the shortest (one day, for a TI).
+void check_finite_totals(const Traffic& t, const std::string& where) {
+  constexpr double kLongestLifeYears = 100.0, kShortestLifeYears = 1.0 / 365.0;
+  const std::string gptr = io::child_pointer(where, "groups");
+  for (std::size_t i = 0; i < t.groups.size(); ++i) {
+    const auto& g = t.groups[i];
+    const double e = g.per_truck * g.esal_per_pass(t.esal);
+    if (!std::isfinite(e))
+      throw InputError(io::child_pointer(gptr, i),
+                       fmt::format("per_truck {} x ESAL per pass {} is not a finite number of ESALs per truck "
+                                   "(ESAL law: reference_axle_load {} N, exponent {})",
+                                   g.per_truck, g.esal_per_pass(t.esal), t.esal.reference_axle_load_N,
+                                   t.esal.exponent));
+  }
+  const double per_truck = t.esal_per_truck();
+  if (!std::isfinite(per_truck))
+    throw InputError(gptr, fmt::format("the groups' ESALs per truck add up to {} (per_truck and loads too large)", per_truck));
+  const std::string vptr = io::child_pointer(where, "volume");
+  if (t.traffic_index) {
+    const double esal = esal_from_traffic_index(*t.traffic_index);
+    const double daily = esal / (per_truck * cumulative_trucks(1.0, t.growth_rate, t.growth, 0.0, kShortestLifeYears));
+    if (!std::isfinite(esal) || !std::isfinite(daily))
+      throw InputError(io::child_pointer(vptr, "traffic_index"),
+                       fmt::format("{} gives {} ESALs, {} per truck: not a finite number of trucks per day",
+                                   *t.traffic_index, esal, per_truck));
+  } else {
+    const double trucks = cumulative_trucks(*t.first_year_daily_trucks, t.growth_rate, t.growth, 0.0, kLongestLifeYears);
+    double most_per_truck = per_truck;
+    for (const auto& g : t.groups) most_per_truck = std::max(most_per_truck, g.per_truck);
+    if (!std::isfinite(trucks) || !std::isfinite(trucks * most_per_truck))
+      throw InputError(io::child_pointer(vptr, "first_year_daily_trucks"),
+                       fmt::format("{} trucks a day (growth {}) do not give a finite number of trucks, axle groups "
+                                   "and ESALs over {} years",
+                                   *t.first_year_daily_trucks, t.growth_rate, kLongestLifeYears));
+  }
+}
+
 }  // namespace
 
 Traffic read_traffic(const json& v, const std::string& where) {
@@ -478,6 +517,7 @@ Traffic read_traffic(const json& v, const std::string& where) {
         io::child_pointer(vptr, "traffic_index"),
         "the groups give no ESAL per truck (all per_truck 0?), so a Traffic Index cannot be turned into trucks");
   }
+  check_finite_totals(t, where);
   return t;
 }
 
