@@ -2,7 +2,8 @@
 # The irme libraries are compiled with -fsanitize=fuzzer-no-link,address,undefined by the
 # top-level CMakeLists.txt when this option is on; each target links -fsanitize=fuzzer.
 set(irme_fuzz_targets fuzz_project_json fuzz_respond_json fuzz_material_json fuzz_lab_csv
-                      fuzz_measured_csv fuzz_traffic_temperature_csv fuzz_set_values)
+                      fuzz_measured_csv fuzz_traffic_temperature_csv fuzz_set_values
+                      fuzz_weather_csv fuzz_climate_tables fuzz_traffic_json fuzz_design_project)
 foreach(target ${irme_fuzz_targets})
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE irme::irme)
