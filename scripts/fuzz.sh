@@ -9,7 +9,8 @@ seconds=${1:-60}
 shift || true
 targets=("$@")
 ((${#targets[@]})) || targets=(fuzz_project_json fuzz_respond_json fuzz_material_json fuzz_lab_csv
-                                fuzz_measured_csv fuzz_traffic_temperature_csv fuzz_set_values)
+                                fuzz_measured_csv fuzz_traffic_temperature_csv fuzz_set_values
+                                fuzz_weather_csv fuzz_climate_tables fuzz_traffic_json fuzz_design_project)
 command -v clang++ >/dev/null || { echo "fuzz: clang++ not found (scripts/setup.sh installs it)" >&2; exit 1; }
 launcher=(); command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ "${launcher[@]}" \
@@ -20,6 +21,7 @@ cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]}"
 seeds=build-fuzz/seeds
 rm -rf "$seeds"
 mkdir -p "$seeds"/{fuzz_project_json,fuzz_respond_json,fuzz_material_json,fuzz_lab_csv,fuzz_measured_csv,fuzz_traffic_temperature_csv,fuzz_set_values}
+mkdir -p "$seeds"/{fuzz_weather_csv,fuzz_climate_tables,fuzz_traffic_json,fuzz_design_project}
 cp tests/simulate/data/short-project.json examples/hvs-section/project.json "$seeds/fuzz_project_json/" 2>/dev/null || true
 cp data/materials/*.json "$seeds/fuzz_material_json/"
 for f in tests/data/lab/*/*.csv; do cp "$f" "$seeds/fuzz_lab_csv/$(basename "$(dirname "$f")")-$(basename "$f")"; done
@@ -40,6 +42,41 @@ printf 'hour,depth_m,temperature_C\n0,0,20\n0,0.2,18\n3000,0,25\n3000,0.2,21\n' 
 printf '/shift_factor=2\n/layers/4/E0=70e6\n' >"$seeds/fuzz_set_values/a"
 printf '/name="x"\n/measurements/stations=["1","2"]\n/temperature={"constant_C": 25}\n' >"$seeds/fuzz_set_values/b"
 printf '/traffic/phases/0/repetitions=1000\n/layers/0/thickness="50 mm"\n' >"$seeds/fuzz_set_values/c"
+# Weather: the first rows of the shared years (whole files exceed -max_len), the same with a
+# "climate" line mapping the columns, and '+' rows spliced over the start of the Sacramento year.
+for f in data/climate/tmy3_*_hourly.csv; do head -n 30 "$f" >"$seeds/fuzz_weather_csv/$(basename "$f" .csv)-head.csv"; done
+{ echo '{"weather_columns": {"dry_bulb_C": "T", "ghi_Wm2": "G"}, "absorptivity": 0.9, "deep_depth": "3 m"}'
+  head -n 5 data/climate/tmy3_724839_sacramento_hourly.csv | sed '1s/dry_bulb_C/T/; 1s/ghi_Wm2/G/'; } >"$seeds/fuzz_weather_csv/mapped.csv"
+{ printf '+'; sed -n 2,4p data/climate/tmy3_724839_sacramento_hourly.csv; } >"$seeds/fuzz_weather_csv/splice.csv"
+{ echo '{"emissivity": 0.8, "spin_up_years": 0}'; printf '+'; sed -n 2,3p data/climate/tmy3_724839_sacramento_hourly.csv; } \
+  >"$seeds/fuzz_weather_csv/splice-mapped.csv"
+printf '+1,1,1,1994,1e300,6.1,97,3.0,140,0,0,0,10,10,1020\n' >"$seeds/fuzz_weather_csv/splice-extreme-air.csv"
+{ echo '{"deep_temperature_C": 1e300}'; printf '+'; sed -n 2p data/climate/tmy3_724839_sacramento_hourly.csv; } \
+  >"$seeds/fuzz_weather_csv/splice-extreme-deep.csv"
+# Climate tables: depth tables (also read as surface files) and a surface file's start.
+printf 'hour,depth_m,temperature_C\n0,0,20\n0,0.2,18\n3000,0,25\n3000,0.2,21\n8000,0.05,30\n' >"$seeds/fuzz_climate_tables/depth.csv"
+printf 'hour,temperature_C,depth_m\n0,10,0\n1,11,0\n2,12.5,0.1\n' >"$seeds/fuzz_climate_tables/surface.csv"
+# Traffic objects and design projects.
+cp examples/design-sacramento/traffic.json "$seeds/fuzz_traffic_json/"
+cp examples/design-sacramento/project.json "$seeds/fuzz_design_project/"
+if command -v python3 >/dev/null; then
+  python3 - "$seeds" <<'PY'
+import json, sys
+out = sys.argv[1]
+mc = json.load(open("tests/data/design-mc/project.json"))
+json.dump(mc["traffic"], open(f"{out}/fuzz_traffic_json/design-mc.json", "w"))
+mc.pop("variability", None)
+for layer in mc["layers"]:  # the fuzz target resolves names in examples/design-sacramento
+    if "material" in layer:
+        layer["material"] = "../../tests/data/design-mc/" + layer["material"]
+json.dump(mc, open(f"{out}/fuzz_design_project/design-mc.json", "w"))
+sac = json.load(open("examples/design-sacramento/project.json"))
+sac["traffic"] = json.load(open("examples/design-sacramento/traffic.json"))
+sac.pop("climate")
+sac["temperature"] = {"daily_cycle": {"mean_C": 18, "amplitude_C": 8}}
+json.dump(sac, open(f"{out}/fuzz_design_project/inline-traffic.json", "w"))
+PY
+fi
 
 mkdir -p build-fuzz/findings
 status=0
