@@ -81,6 +81,11 @@ TEST_F(TemperatureTable, BadRowsNameFileLineColumnAndValue) {
   EXPECT_EQ(at("hour,depth_m,temperature_C\n0,-0.1,20\n"), f + ":2: column 'depth_m': must be >= 0, got -0.1");
   EXPECT_EQ(at("hour,depth_m,temperature_C\n0,0,-273.15\n"),
             f + ":2: column 'temperature_C': must be above absolute zero (-273.15), got -273.15");
+  // 1e300 C was accepted and irme simulate exited 0 (issue 11: validate ranges where they are read).
+  EXPECT_EQ(at("hour,depth_m,temperature_C\n0,0,20\n3,0,1e300\n"),
+            f + ":3: column 'temperature_C': a pavement temperature must be -100 to 100 C, got 1e300");
+  EXPECT_EQ(at("hour,depth_m,temperature_C\n0,0,-100.5\n"),
+            f + ":2: column 'temperature_C': a pavement temperature must be -100 to 100 C, got -100.5");
   EXPECT_EQ(at("hour,depth_m,temperature_C\n0,0,20\n0,0,21\n"), f + ":3: duplicate hour and depth");
   EXPECT_EQ(at("hour,depth_m,temperature_C\n"), f + ": has no rows (expected hour,depth_m,temperature_C)");
   EXPECT_NE(at("hour,depth,temperature_C\n0,0,1\n").find("missing column 'depth_m'"), std::string::npos);

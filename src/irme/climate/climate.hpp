@@ -131,8 +131,8 @@ struct DepthTemperatureTable {
 };
 
 // Reads a table. Throws InputError("<file>:<line>", ...) naming the column and the value for a
-// cell that is not a finite number, an hour or depth < 0, a temperature at or below absolute zero,
-// a repeated (hour, depth) pair; InputError(<file>, ...) for a missing column or a file without
+// cell that is not a finite number, an hour or depth < 0, a temperature at or below absolute zero
+// or outside -100..100 °C (the physical range of pavement temperatures), a repeated (hour, depth) pair; InputError(<file>, ...) for a missing column or a file without
 // rows.
 DepthTemperatureTable read_depth_temperature_table(const std::filesystem::path& path);
 

@@ -47,6 +47,11 @@ DepthTemperatureTable read_depth_temperature_table(const std::filesystem::path& 
     if (!(T > -273.15))
       throw InputError(t.where(r),
                        "column 'temperature_C': must be above absolute zero (-273.15), got " + t.cell(r, ct));
+    // The physical range of pavement temperatures, as for surface temperature files: beyond it a
+    // value is a unit or column mistake (1e300 C gave a silent result).
+    if (!(T >= -100.0 && T <= 100.0))
+      throw InputError(t.where(r),
+                       "column 'temperature_C': a pavement temperature must be -100 to 100 C, got " + t.cell(r, ct));
     if (!rows[h].emplace(d, T).second) throw InputError(t.where(r), "duplicate hour and depth");
   }
   if (rows.empty()) throw InputError(t.source, "has no rows (expected hour,depth_m,temperature_C)");
