@@ -65,6 +65,9 @@ import json, sys
 out = sys.argv[1]
 mc = json.load(open("tests/data/design-mc/project.json"))
 json.dump(mc["traffic"], open(f"{out}/fuzz_traffic_json/design-mc.json", "w"))
+extreme = json.loads(json.dumps(mc["traffic"]))
+extreme["volume"] = {"traffic_index": 1e300}  # totals that overflow (refused since issue 11)
+json.dump(extreme, open(f"{out}/fuzz_traffic_json/extreme-ti.json", "w"))
 mc.pop("variability", None)
 for layer in mc["layers"]:  # the fuzz target resolves names in examples/design-sacramento
     if "material" in layer:
