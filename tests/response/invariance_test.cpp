@@ -172,6 +172,34 @@ TEST(Invariance, ResponseModelEqualsSolveAndFollowsNewModuli) {
   EXPECT_THROW(model.solve(t), irme::InputError);
 }
 
+// Strains-only models (no displacement integrals, no principal values; what the design engine
+// uses) give the stresses and strains of the full model to the last bit, also when the output
+// buffer is reused; the full model's values are checked against the references elsewhere.
+TEST(Invariance, StrainsOnlyModelGivesTheSameStrainsToTheLastBit) {
+  const ReferenceCase rc = reference("C03_hvs_5layer_dual");
+  r::SolverOptions o;
+  o.displacements = false;
+  o.principal_values = false;
+  const r::ResponseModel full(rc.structure, rc.loads, rc.points), lean(rc.structure, rc.loads, rc.points, o);
+  std::vector<r::PointResponse> buffer;
+  r::Structure s = rc.structure;
+  for (double f : {1.0, 0.3, 4.0}) {
+    s.layers[0].modulus_Pa = rc.structure.layers[0].modulus_Pa * f;
+    const auto a = full.solve(s);
+    lean.solve(s, buffer);
+    ASSERT_EQ(a.size(), buffer.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const auto& x = a[i].strain;
+      const auto& y = buffer[i].strain;
+      for (auto [u, v] : {std::pair{x.xx, y.xx}, {x.yy, y.yy}, {x.zz, y.zz}, {x.xy, y.xy}, {x.xz, y.xz}, {x.yz, y.yz}})
+        EXPECT_EQ(u, v) << "point " << i << " x" << f;
+      EXPECT_EQ(a[i].stress_Pa.zz, buffer[i].stress_Pa.zz);
+      EXPECT_EQ(buffer[i].displacement_m[2], 0.0);
+      EXPECT_NE(a[i].strain.zz, 0.0);
+    }
+  }
+}
+
 TEST(Invariance, IdenticalLayersEqualTheHalfSpace) {
   const ReferenceCase rc = reference("C01_boussinesq");
   const auto half = r::solve(rc.structure, rc.loads, rc.points);

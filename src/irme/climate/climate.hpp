@@ -27,6 +27,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -159,20 +160,33 @@ class TemperatureHistory {
   TemperatureHistory() = default;
   TemperatureHistory(std::vector<double> depths_m, std::size_t hours, std::vector<double> values_C,
                      std::vector<CalendarHour> calendar_of_year);
+  // Only some hours kept: `kept_hours` (ascending, each < hours) are the hours of the rows of
+  // values_C; asking for another hour throws std::out_of_range.
+  TemperatureHistory(std::vector<double> depths_m, std::size_t hours, std::vector<std::size_t> kept_hours,
+                     std::vector<double> values_C, std::vector<CalendarHour> calendar_of_year);
 
   std::size_t hours() const { return hours_; }
   const std::vector<double>& depths_m() const { return depths_; }
   // °C at the end of reported hour `hour` (0-based) at depths_m()[depth_index].
-  double at(std::size_t hour, std::size_t depth_index) const { return values_[hour * depths_.size() + depth_index]; }
+  double at(std::size_t hour, std::size_t depth_index) const { return values_[row(hour) * depths_.size() + depth_index]; }
   // Linear in depth between kept depths (they are ascending); constant beyond the first/last.
   double at_depth(std::size_t hour, double depth_m) const;
   // Pointer to the depths_m().size() values of one hour.
-  const double* profile(std::size_t hour) const { return values_.data() + hour * depths_.size(); }
+  const double* profile(std::size_t hour) const { return values_.data() + row(hour) * depths_.size(); }
   CalendarHour calendar(std::size_t hour) const;
+  bool kept(std::size_t hour) const { return hour < hours_ && (row_.empty() || row_[hour] != kNotKept); }
 
  private:
+  static constexpr std::uint32_t kNotKept = 0xffffffffu;
+  std::size_t row(std::size_t hour) const {
+    if (row_.empty()) return hour;
+    if (hour >= row_.size() || row_[hour] == kNotKept) throw_not_kept(hour);
+    return row_[hour];
+  }
+  [[noreturn]] void throw_not_kept(std::size_t hour) const;
   std::vector<double> depths_;
   std::size_t hours_ = 0;
+  std::vector<std::uint32_t> row_;      // hour -> row of values_ (empty: every hour kept, row = hour)
   std::vector<double> values_;          // hour-major
   std::vector<CalendarHour> calendar_;  // one year (8 760), repeated
 };
@@ -194,7 +208,10 @@ std::vector<double> default_depths(const std::vector<ThermalLayer>& layers,
 // in the result's depths_m()). layers: thicknesses and properties from the top; the last continues to the deep
 // depth, which must lie below its top. Throws InputError for bad arguments; std::runtime_error if
 // the surface balance has no solution (non-finite weather cannot reach here).
+// `keep_hour` (optional, one flag per reported hour): keep only the flagged hours (the model
+// still runs through every hour; a caller that reads a few days of each year saves the storage).
 TemperatureHistory compute_temperatures(const std::vector<ThermalLayer>& layers, const ClimateSpec& spec, int years,
-                                        const std::vector<double>& depths_m, const SolverOptions& options = {});
+                                        const std::vector<double>& depths_m, const SolverOptions& options = {},
+                                        const std::vector<bool>* keep_hour = nullptr);
 
 }  // namespace irme::climate

@@ -47,6 +47,27 @@ TemperatureHistory::TemperatureHistory(std::vector<double> depths_m, std::size_t
     throw std::logic_error("TemperatureHistory: inconsistent sizes");
 }
 
+TemperatureHistory::TemperatureHistory(std::vector<double> depths_m, std::size_t hours, std::vector<std::size_t> kept_hours,
+                                       std::vector<double> values_C, std::vector<CalendarHour> calendar_of_year)
+    : depths_(std::move(depths_m)),
+      hours_(hours),
+      row_(hours, kNotKept),
+      values_(std::move(values_C)),
+      calendar_(std::move(calendar_of_year)) {
+  if (values_.size() != kept_hours.size() * depths_.size() || calendar_.size() != static_cast<std::size_t>(kHoursPerYear) ||
+      kept_hours.size() >= kNotKept)
+    throw std::logic_error("TemperatureHistory: inconsistent sizes");
+  for (std::size_t r = 0; r < kept_hours.size(); ++r) {
+    if (kept_hours[r] >= hours_ || (r > 0 && kept_hours[r] <= kept_hours[r - 1]))
+      throw std::logic_error("TemperatureHistory: kept hours must be ascending and inside the history");
+    row_[kept_hours[r]] = static_cast<std::uint32_t>(r);
+  }
+}
+
+void TemperatureHistory::throw_not_kept(std::size_t hour) const {
+  throw std::out_of_range(fmt::format("TemperatureHistory: hour {} was not kept (history of {} hours)", hour, hours_));
+}
+
 double TemperatureHistory::at_depth(std::size_t hour, double z) const {
   const double* p = profile(hour);
   const std::size_t n = depths_.size();
@@ -77,7 +98,8 @@ std::vector<double> default_depths(const std::vector<ThermalLayer>& layers, cons
 }
 
 TemperatureHistory compute_temperatures(const std::vector<ThermalLayer>& layers, const ClimateSpec& spec, int years,
-                                        const std::vector<double>& depths_in, const SolverOptions& options) {
+                                        const std::vector<double>& depths_in, const SolverOptions& options,
+                                        const std::vector<bool>* keep_hour) {
   if (years < 1 || years > 200) throw InputError("--years", fmt::format("must be 1..200, got {}", years));
   if (depths_in.empty()) throw InputError("--depths", "no depth to report");
   std::vector<double> depths = depths_in;
@@ -87,7 +109,20 @@ TemperatureHistory compute_temperatures(const std::vector<ThermalLayer>& layers,
     if (!(z >= 0.0) || !std::isfinite(z)) throw InputError("--depths", fmt::format("depths must be >= 0, got {}", z));
   const std::size_t hours = static_cast<std::size_t>(years) * kHoursPerYear;
   const std::size_t nd = depths.size();
-  std::vector<double> values(hours * nd);
+  if (keep_hour && keep_hour->size() != hours)
+    throw std::logic_error(fmt::format("compute_temperatures: {} hour flags for {} hours", keep_hour->size(), hours));
+  // Row of each reported hour in `values` (all hours, or the flagged ones).
+  std::vector<std::size_t> kept_hours;
+  if (keep_hour)
+    for (std::size_t h = 0; h < hours; ++h)
+      if ((*keep_hour)[h]) kept_hours.push_back(h);
+  const auto result = [&](std::vector<double>&& values) {
+    if (!keep_hour) return TemperatureHistory(std::move(depths), hours, std::move(values), year_calendar(spec));
+    return TemperatureHistory(std::move(depths), hours, std::move(kept_hours), std::move(values), year_calendar(spec));
+  };
+  const auto wanted = [&](std::size_t h) { return !keep_hour || (*keep_hour)[h]; };
+  std::vector<double> values((keep_hour ? kept_hours.size() : hours) * nd);
+  std::size_t next_row = 0;  // row of the next kept hour
 
   if (spec.source == ClimateSpec::Source::temperatures_at_depth) {
     const auto& th = spec.table_hours;
@@ -101,7 +136,9 @@ TemperatureHistory compute_temperatures(const std::vector<ThermalLayer>& layers,
                                    th.front(), last, hours - 1));
     const std::size_t period = whole_years ? static_cast<std::size_t>(last + 1.0) : hours;
     for (std::size_t h = 0; h < hours; ++h) {
+      if (!wanted(h)) continue;
       const double t = double(h % period);
+      const std::size_t row = next_row++;
       for (std::size_t d = 0; d < nd; ++d) {
         double T;
         if (t <= th.front())
@@ -114,10 +151,10 @@ TemperatureHistory compute_temperatures(const std::vector<ThermalLayer>& layers,
           T = (1.0 - w) * profile_at(spec.table_profiles[i - 1], depths[d]) +
               w * profile_at(spec.table_profiles[i], depths[d]);
         }
-        values[h * nd + d] = T;
+        values[row * nd + d] = T;
       }
     }
-    return TemperatureHistory(std::move(depths), hours, std::move(values), year_calendar(spec));
+    return result(std::move(values));
   }
 
   const double deep = spec.deep_depth_m;
@@ -146,7 +183,8 @@ TemperatureHistory compute_temperatures(const std::vector<ThermalLayer>& layers,
   }
   Eigen::VectorXd sel(Vsel.rows());
   auto store = [&](std::size_t h) {
-    double* out = values.data() + h * nd;
+    if (!wanted(h)) return;
+    double* out = values.data() + (next_row++) * nd;
     sel.noalias() = Vsel * T.modes;
     for (std::size_t d = 0; d < nd; ++d) out[d] = kept[d] == 0 ? T.surface_C : T_deep;
     for (std::size_t r = 0; r < interior.size(); ++r) out[interior[r]] = sel(static_cast<Eigen::Index>(r));
@@ -169,7 +207,7 @@ TemperatureHistory compute_temperatures(const std::vector<ThermalLayer>& layers,
       store(h);
     }
   }
-  return TemperatureHistory(std::move(depths), hours, std::move(values), year_calendar(spec));
+  return result(std::move(values));
 }
 
 }  // namespace irme::climate

@@ -117,8 +117,26 @@ std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const 
     const std::int64_t offset = std::int64_t(day_of_year(p.time.start) - 1) * 24;
     const std::int64_t hours_needed = offset + (p.life_days() + 2) * 24;
     const int years = static_cast<int>((hours_needed + climate::kHoursPerYear - 1) / climate::kHoursPerYear);
+    // Only the hours the run reads are kept (the model still steps through every hour): the first
+    // year (aging's driving temperature), and for each increment the days its periods read — the
+    // representative day and the two after it (periods after midnight, hours past 24:00), or every
+    // day of the increment and the two after it for increment-mean temperatures.
+    const std::size_t reported = static_cast<std::size_t>(years) * climate::kHoursPerYear;
+    std::vector<bool> keep(reported, false);
+    const auto keep_days = [&](std::int64_t first, std::int64_t last) {
+      for (std::int64_t h = offset + first * 24; h < offset + (last + 1) * 24; ++h)
+        if (h >= 0 && h < std::int64_t(reported)) keep[static_cast<std::size_t>(h)] = true;
+    };
+    keep_days(0, 364);
+    for (std::size_t inc = 0; inc < p.increments(); ++inc) {
+      const std::int64_t d0 = std::int64_t(inc) * p.time.increment_days;
+      const std::int64_t d1 = std::min<std::int64_t>(d0 + p.time.increment_days, p.life_days());
+      const std::int64_t mid = d0 + (d1 - d0) / 2;
+      if (p.time.increment_mean_temperatures) keep_days(d0, d1 + 1);
+      else keep_days(mid, mid + 2);
+    }
     auto history = std::make_shared<const climate::TemperatureHistory>(
-        climate::compute_temperatures(layers, p.temperature.climate, years, depths));
+        climate::compute_temperatures(layers, p.temperature.climate, years, depths, {}, &keep));
     return std::make_shared<ClimateTemperatures>(std::move(history), offset);
   }
   auto spec = std::make_shared<simulate::TemperatureSpec>(p.temperature.spec);

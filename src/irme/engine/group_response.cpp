@@ -23,6 +23,7 @@ response::ResponseModel make_model(const response::Structure& layout, double F, 
                                    const std::vector<response::EvaluationPoint>& pts) {
   response::SolverOptions o;
   o.principal_values = false;  // the groups' superposed tensors are solved below
+  o.displacements = false;     // strains only
   return response::ResponseModel(layout, {response::CircularLoad::from_force_pressure(0.0, 0.0, F, p)}, pts, o);
 }
 
@@ -88,7 +89,8 @@ GroupResponder::GroupResponder(const response::Structure& layout, std::vector<St
 }
 
 void GroupResponder::solve(const response::Structure& s, std::vector<double>& out) const {
-  const auto r = model_.solve(s);
+  model_.solve(s, responses_);
+  const auto& r = responses_;
   out.resize(size_);
   for (std::size_t st = 0; st < stations_.size(); ++st) {
     const bool principal = stations_[st].component == StrainComponent::max_principal;

@@ -42,7 +42,8 @@ class GroupResponder {
   GroupResponder(const response::Structure& layout, std::vector<StrainStation> stations, std::vector<GroupGeometry> groups,
                  std::vector<double> lateral_offsets_m, double tyre_load_N, double tyre_pressure_Pa);
 
-  // Solves `s` and fills out[index(station, group, wander, application)] in microstrain.
+  // Solves `s` and fills out[index(station, group, wander, application)] in microstrain. Not
+  // thread-safe for concurrent calls on one object (scratch buffers); use one object per thread.
   void solve(const response::Structure& s, std::vector<double>& out) const;
 
   std::size_t index(std::size_t station, std::size_t group, std::size_t wander, std::size_t application) const {
@@ -64,6 +65,7 @@ class GroupResponder {
   std::size_t size_ = 0;
   std::vector<std::vector<Term>> terms_;  // per output value: the tyres' relative points
   response::ResponseModel model_;
+  mutable std::vector<response::PointResponse> responses_;  // scratch of solve() (one object per thread)
 };
 
 }  // namespace irme::engine

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <numbers>
 #include <string>
@@ -45,6 +46,38 @@ inline double dot(const double* a, const double* b, std::size_t n) {
   }
   for (; i < n; ++i) s0 += a[i] * b[i];
   return (s0 + s1) + (s2 + s3);
+}
+
+// The four stress integrals of one pair over one node range in one pass: Σ v_S·w0, Σ v_T·w1,
+// Σ v_Σ·w0, Σ v_D·w2, each summed as dot() sums (accumulator k takes the nodes i ≡ k mod 4, then
+// (s0 + s1) + (s2 + s3)), so the results are dot()'s to the last bit; written with two-lane
+// vectors (GCC/Clang vector extensions) so that the seven streams do not spill registers.
+// n is a multiple of 4 (kKernelOrder nodes per panel).
+typedef double v2d __attribute__((vector_size(16)));
+inline v2d load2(const double* p) {
+  v2d v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void dot_stress(const double* vS, const double* vT, const double* vSig, const double* vD, const double* w0,
+                       const double* w1, const double* w2, std::size_t n, double out[4]) {
+  static_assert(detail::kKernelOrder % 4 == 0);
+  v2d a01 = {0, 0}, a23 = {0, 0}, b01 = {0, 0}, b23 = {0, 0}, c01 = {0, 0}, c23 = {0, 0}, d01 = {0, 0}, d23 = {0, 0};
+  for (std::size_t i = 0; i + 4 <= n; i += 4) {
+    const v2d w0l = load2(w0 + i), w0h = load2(w0 + i + 2);
+    a01 += load2(vS + i) * w0l;
+    a23 += load2(vS + i + 2) * w0h;
+    c01 += load2(vSig + i) * w0l;
+    c23 += load2(vSig + i + 2) * w0h;
+    b01 += load2(vT + i) * load2(w1 + i);
+    b23 += load2(vT + i + 2) * load2(w1 + i + 2);
+    d01 += load2(vD + i) * load2(w2 + i);
+    d23 += load2(vD + i + 2) * load2(w2 + i + 2);
+  }
+  out[0] = (a01[0] + a01[1]) + (a23[0] + a23[1]);
+  out[1] = (b01[0] + b01[1]) + (b23[0] + b23[1]);
+  out[2] = (c01[0] + c01[1]) + (c23[0] + c23[1]);
+  out[3] = (d01[0] + d01[1]) + (d23[0] + d23[1]);
 }
 
 // Odemark equivalent depth of the structure on the half-space's modulus.
@@ -129,12 +162,13 @@ struct ResponseModel::Impl {
   mutable std::vector<double> work;
   mutable std::vector<KernelLayer> klayers;
   mutable std::vector<double> values;  // [(station * 6 + q) * N + node]
+  mutable std::vector<std::array<double, 9>> acc;  // per point and side: ux uy uz sxx syy szz sxy sxz syz
 
   SolverOptions options;
   double grid_heq = 0.0;  // equivalent depth the grid was laid out for
 
   void build(const Structure& s, const SolverOptions& o);
-  std::vector<PointResponse> run(const Structure& s);
+  void run(const Structure& s, std::vector<PointResponse>& out);
 };
 
 void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
@@ -379,7 +413,7 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
   values.assign(stations.size() * 6 * N, 0.0);
 }
 
-std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) {
+void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& out) {
   s.validate();
   if (s.layers.size() != n_layers) {
     throw InputError("/layers", fmt::format("ResponseModel was built for {} layers, got {}", n_layers,
@@ -450,9 +484,10 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) {
     }
   }
 
-  std::vector<PointResponse> out(points.size());
-  std::vector<std::array<double, 9>> acc(2 * points.size());  // ux uy uz sxx syy szz sxy sxz syz
+  out.resize(points.size());
+  acc.resize(2 * points.size());
   for (auto& a : acc) a.fill(0.0);
+  const bool displacements = options.displacements;
   for (const Pair& pr : pairs) {
     const detail::RadialWeights& W = radial[pr.radial];
     const Station& pst = stations[pr.station];
@@ -464,12 +499,23 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) {
       return dot(vq + pst.f_node, w.data() + pst.f_node, detail::kKernelOrder) +
              dot(vq + pst.g_node, w.data() + pst.g_node, pst.g_nodes);
     };
-    const double iU = integral(0, W.w0m);
-    const double iV = integral(1, W.w1m);
-    const double iS = integral(2, W.w0);
-    const double iT = integral(3, W.w1);
-    const double iSig = integral(4, W.w0);
-    const double iD = integral(5, W.w2);
+    const double iU = displacements ? integral(0, W.w0m) : 0.0;
+    const double iV = displacements ? integral(1, W.w1m) : 0.0;
+    double iS = 0.0, iT = 0.0, iSig = 0.0, iD = 0.0;
+    if (pst.integrates) {
+      double f[4], g[4];
+      const std::size_t nf = detail::kKernelOrder, nodes[2] = {pst.f_node, pst.g_node}, lens[2] = {nf, pst.g_nodes};
+      double* res[2] = {f, g};
+      for (int seg = 0; seg < 2; ++seg) {
+        const std::size_t o = nodes[seg];
+        dot_stress(v + 2 * N + o, v + 3 * N + o, v + 4 * N + o, v + 5 * N + o, W.w0.data() + o, W.w1.data() + o,
+                   W.w2.data() + o, lens[seg], res[seg]);
+      }
+      iS = f[0] + g[0];
+      iT = f[1] + g[1];
+      iSig = f[2] + g[2];
+      iD = f[3] + g[3];
+    }
     const CircularLoad& ld = loads[pr.load];
     const double pa = ld.pressure_Pa * ld.radius_m;
     double uz = pa * iU / (2.0 * Gref), ur = pa * iV / (2.0 * Gref);
@@ -492,6 +538,7 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) {
       ssum += srr + stt;
       sdiff += srr - stt;
     }
+    if (!displacements) uz = ur = 0.0;
     const double c2 = pr.c * pr.c - pr.s * pr.s, s2 = 2.0 * pr.c * pr.s;
     auto& a = acc[2 * pr.point + pr.side];
     a[0] += ur * pr.c;
@@ -521,9 +568,11 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) {
     if (options.principal_values) {
       R.principal_stress_Pa = detail::principal_values(R.stress_Pa);
       R.principal_strain = detail::principal_values(R.strain);
+    } else {
+      R.principal_stress_Pa = {};
+      R.principal_strain = {};
     }
   }
-  return out;
 }
 
 ResponseModel::ResponseModel(const Structure& structure, std::vector<CircularLoad> loads,
@@ -538,7 +587,12 @@ ResponseModel::ResponseModel(ResponseModel&&) noexcept = default;
 ResponseModel& ResponseModel::operator=(ResponseModel&&) noexcept = default;
 
 std::vector<PointResponse> ResponseModel::solve(const Structure& structure) const {
-  return impl_->run(structure);
+  std::vector<PointResponse> out;
+  impl_->run(structure, out);
+  return out;
+}
+void ResponseModel::solve(const Structure& structure, std::vector<PointResponse>& out) const {
+  impl_->run(structure, out);
 }
 const std::vector<CircularLoad>& ResponseModel::loads() const { return impl_->loads; }
 const std::vector<EvaluationPoint>& ResponseModel::points() const { return impl_->points; }

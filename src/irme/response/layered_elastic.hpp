@@ -105,6 +105,10 @@ struct SolverOptions {
   // false: principal_stress_Pa and principal_strain are left zero (two 3×3 eigenvalue problems per
   // point saved, for callers that superpose the tensors of several models themselves).
   bool principal_values = true;
+  // false: displacement_m is left zero (the two displacement integrals of every load–point pair
+  // are skipped; the stresses and strains are the same to the last bit), for callers that need
+  // strains only.
+  bool displacements = true;
 };
 
 // One-shot solve: validates the input (throws irme::InputError) and returns one response per
@@ -135,6 +139,8 @@ class ResponseModel {
   // `structure` must have the same number of layers and the same thicknesses as at construction
   // (throws irme::InputError otherwise); its moduli, ν and interfaces are used.
   std::vector<PointResponse> solve(const Structure& structure) const;
+  // The same into `out` (resized to the points; its storage is reused between calls).
+  void solve(const Structure& structure, std::vector<PointResponse>& out) const;
 
   const std::vector<CircularLoad>& loads() const;
   const std::vector<EvaluationPoint>& points() const;
