@@ -50,34 +50,39 @@ inline double dot(const double* a, const double* b, std::size_t n) {
 
 // The four stress integrals of one pair over one node range in one pass: Σ v_S·w0, Σ v_T·w1,
 // Σ v_Σ·w0, Σ v_D·w2, each summed as dot() sums (accumulator k takes the nodes i ≡ k mod 4, then
-// (s0 + s1) + (s2 + s3)), so the results are dot()'s to the last bit; written with two-lane
-// vectors (GCC/Clang vector extensions) so that the seven streams do not spill registers.
+// (s0 + s1) + (s2 + s3)), so the results are dot()'s to the last bit. Written with four-lane
+// vectors (GCC/Clang vector extensions; lane k is accumulator k), so that the seven streams do
+// not spill registers; on x86-64 an AVX2 clone is chosen at run time where the CPU has it (no
+// FMA: every lane rounds as the scalar code, so the result does not depend on the CPU).
 // n is a multiple of 4 (kKernelOrder nodes per panel).
-typedef double v2d __attribute__((vector_size(16)));
-inline v2d load2(const double* p) {
-  v2d v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-inline void dot_stress(const double* vS, const double* vT, const double* vSig, const double* vD, const double* w0,
-                       const double* w1, const double* w2, std::size_t n, double out[4]) {
+typedef double v4d __attribute__((vector_size(32)));
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__ELF__)
+#define IRME_DOT_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define IRME_DOT_CLONES
+#endif
+IRME_DOT_CLONES void dot_stress(const double* vS, const double* vT, const double* vSig, const double* vD, const double* w0,
+                                const double* w1, const double* w2, std::size_t n, double out[4]) {
   static_assert(detail::kKernelOrder % 4 == 0);
-  v2d a01 = {0, 0}, a23 = {0, 0}, b01 = {0, 0}, b23 = {0, 0}, c01 = {0, 0}, c23 = {0, 0}, d01 = {0, 0}, d23 = {0, 0};
+  v4d a = {0, 0, 0, 0}, b = a, c = a, d = a;
   for (std::size_t i = 0; i + 4 <= n; i += 4) {
-    const v2d w0l = load2(w0 + i), w0h = load2(w0 + i + 2);
-    a01 += load2(vS + i) * w0l;
-    a23 += load2(vS + i + 2) * w0h;
-    c01 += load2(vSig + i) * w0l;
-    c23 += load2(vSig + i + 2) * w0h;
-    b01 += load2(vT + i) * load2(w1 + i);
-    b23 += load2(vT + i + 2) * load2(w1 + i + 2);
-    d01 += load2(vD + i) * load2(w2 + i);
-    d23 += load2(vD + i + 2) * load2(w2 + i + 2);
+    v4d w, x, y, sT, wT, sD, wD;
+    std::memcpy(&w, w0 + i, sizeof w);
+    std::memcpy(&x, vS + i, sizeof x);
+    std::memcpy(&y, vSig + i, sizeof y);
+    std::memcpy(&sT, vT + i, sizeof sT);
+    std::memcpy(&wT, w1 + i, sizeof wT);
+    std::memcpy(&sD, vD + i, sizeof sD);
+    std::memcpy(&wD, w2 + i, sizeof wD);
+    a += x * w;
+    c += y * w;
+    b += sT * wT;
+    d += sD * wD;
   }
-  out[0] = (a01[0] + a01[1]) + (a23[0] + a23[1]);
-  out[1] = (b01[0] + b01[1]) + (b23[0] + b23[1]);
-  out[2] = (c01[0] + c01[1]) + (c23[0] + c23[1]);
-  out[3] = (d01[0] + d01[1]) + (d23[0] + d23[1]);
+  out[0] = (a[0] + a[1]) + (a[2] + a[3]);
+  out[1] = (b[0] + b[1]) + (b[2] + b[3]);
+  out[2] = (c[0] + c[1]) + (c[2] + c[3]);
+  out[3] = (d[0] + d[1]) + (d[2] + d[3]);
 }
 
 // Odemark equivalent depth of the structure on the half-space's modulus.
