@@ -200,6 +200,30 @@ TEST(Invariance, StrainsOnlyModelGivesTheSameStrainsToTheLastBit) {
   }
 }
 
+// Vertical-only points (the design engine's rutting stations) give the full point's vertical
+// stress and strain to rounding, at the surface, in the top layer (split and direct), on
+// interfaces and in the half-space; the other components are zero.
+TEST(Invariance, VerticalOnlyPointsGiveTheFullPointsVerticalStrain) {
+  const ReferenceCase rc = reference("C03_hvs_5layer_dual");
+  std::vector<r::EvaluationPoint> pts = rc.points;
+  for (auto p : rc.points) {
+    p.vertical_only = true;
+    pts.push_back(p);
+  }
+  const auto res = r::solve(rc.structure, rc.loads, pts);
+  const std::size_t n = rc.points.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& full = res[i];
+    const auto& v = res[n + i];
+    EXPECT_NEAR(v.strain.zz, full.strain.zz, 1e-13 * std::fabs(full.strain.zz) + 1e-22) << "point " << i;
+    EXPECT_NEAR(v.stress_Pa.zz, full.stress_Pa.zz, 1e-13 * std::fabs(full.stress_Pa.zz) + 1e-9) << "point " << i;
+    EXPECT_EQ(v.strain.xx, 0.0);
+    EXPECT_EQ(v.strain.xz, 0.0);
+    EXPECT_EQ(v.principal_strain[2], 0.0);
+    EXPECT_EQ(v.displacement_m[2], full.displacement_m[2]);
+  }
+}
+
 TEST(Invariance, IdenticalLayersEqualTheHalfSpace) {
   const ReferenceCase rc = reference("C01_boussinesq");
   const auto half = r::solve(rc.structure, rc.loads, rc.points);

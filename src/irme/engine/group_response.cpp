@@ -55,7 +55,9 @@ Plan make_plan(const std::vector<StrainStation>& stations, const std::vector<Gro
             auto it = point_of.find(key);
             if (it == point_of.end()) {
               it = point_of.emplace(key, plan.points.size()).first;
-              plan.points.push_back({dx, dy, stations[s].z_m, stations[s].layer});
+              response::EvaluationPoint pt{dx, dy, stations[s].z_m, stations[s].layer};
+              pt.vertical_only = stations[s].component == StrainComponent::vertical_compression;
+              plan.points.push_back(pt);
             }
             t.push_back({it->second, mirror_x, mirror_y});
           }

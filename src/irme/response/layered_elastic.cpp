@@ -85,6 +85,21 @@ IRME_DOT_CLONES void dot_stress(const double* vS, const double* vT, const double
   out[3] = (d[0] + d[1]) + (d[2] + d[3]);
 }
 
+// The two integrals of the vertical strain, Σ v_S·w0 and Σ v_Σ·w0 (as dot_stress()).
+IRME_DOT_CLONES void dot_vertical(const double* vS, const double* vSig, const double* w0, std::size_t n, double out[2]) {
+  v4d a = {0, 0, 0, 0}, c = a;
+  for (std::size_t i = 0; i + 4 <= n; i += 4) {
+    v4d w, x, y;
+    std::memcpy(&w, w0 + i, sizeof w);
+    std::memcpy(&x, vS + i, sizeof x);
+    std::memcpy(&y, vSig + i, sizeof y);
+    a += x * w;
+    c += y * w;
+  }
+  out[0] = (a[0] + a[1]) + (a[2] + a[3]);
+  out[1] = (c[0] + c[1]) + (c[2] + c[3]);
+}
+
 // Odemark equivalent depth of the structure on the half-space's modulus.
 double equivalent_depth(const Structure& s) {
   const double En = s.layers.back().modulus_Pa;
@@ -507,7 +522,14 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
     const double iU = displacements ? integral(0, W.w0m) : 0.0;
     const double iV = displacements ? integral(1, W.w1m) : 0.0;
     double iS = 0.0, iT = 0.0, iSig = 0.0, iD = 0.0;
-    if (pst.integrates) {
+    const bool vertical = points[pr.point].vertical_only;
+    if (pst.integrates && vertical) {
+      double f[2], g[2];
+      dot_vertical(v + 2 * N + pst.f_node, v + 4 * N + pst.f_node, W.w0.data() + pst.f_node, detail::kKernelOrder, f);
+      dot_vertical(v + 2 * N + pst.g_node, v + 4 * N + pst.g_node, W.w0.data() + pst.g_node, pst.g_nodes, g);
+      iS = f[0] + g[0];
+      iSig = f[1] + g[1];
+    } else if (pst.integrates) {
       double f[4], g[4];
       const std::size_t nf = detail::kKernelOrder, nodes[2] = {pst.f_node, pst.g_node}, lens[2] = {nf, pst.g_nodes};
       double* res[2] = {f, g};
@@ -549,6 +571,11 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
     a[0] += ur * pr.c;
     a[1] += ur * pr.s;
     a[2] += uz;
+    if (vertical) {  // a[3] holds the in-plane sum
+      a[3] += ssum;
+      a[5] += szz;
+      continue;
+    }
     a[3] += 0.5 * (ssum + sdiff * c2);
     a[4] += 0.5 * (ssum - sdiff * c2);
     a[5] += szz;
@@ -565,8 +592,16 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
     const Station& st = stations[point_station[p][0]];
     R.layer = static_cast<int>(st.layer) + 1;
     R.displacement_m = {a[0], a[1], a[2]};
-    R.stress_Pa = {a[3], a[4], a[5], a[6], a[7], a[8]};
     const double E = s.layers[st.layer].modulus_Pa, nu = s.layers[st.layer].poisson;
+    if (points[p].vertical_only) {
+      const double c1 = (1.0 + nu) / E, c0 = nu / E;
+      R.stress_Pa = {0.0, 0.0, a[5], 0.0, 0.0, 0.0};
+      R.strain = {0.0, 0.0, c1 * a[5] - c0 * (a[3] + a[5]), 0.0, 0.0, 0.0};
+      R.principal_stress_Pa = {};
+      R.principal_strain = {};
+      continue;
+    }
+    R.stress_Pa = {a[3], a[4], a[5], a[6], a[7], a[8]};
     const double tr = a[3] + a[4] + a[5];
     const double c1 = (1.0 + nu) / E, c0 = nu / E;
     R.strain = {c1 * a[3] - c0 * tr, c1 * a[4] - c0 * tr, c1 * a[5] - c0 * tr, c1 * a[6], c1 * a[7], c1 * a[8]};

@@ -76,6 +76,11 @@ struct EvaluationPoint {
   // 1-based layer whose material is used for a point on an interface (within 1e-9 m);
   // 0 = the upper layer. A point not on an interface must lie in the layer it names (or 0).
   int layer = 0;
+  // true: only the vertical components are computed, stress_Pa.zz and strain.zz (the latter with
+  // the in-plane stress sum, which needs the same Bessel weights), the other stress and strain
+  // components and the principal values are left zero; half of the stress integrals are saved.
+  // strain.zz equals the full point's to rounding (~1e-16 relative).
+  bool vertical_only = false;
 };
 
 struct SymmetricTensor {
