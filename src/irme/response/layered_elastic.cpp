@@ -179,6 +179,7 @@ struct ResponseModel::Impl {
 
   // Scratch (solve() is const but reuses these; one object per thread).
   mutable std::vector<LayerAmplitudes> amps;
+  mutable std::vector<LayerAmplitudes> all_amps;  // [node * n_layers + layer]
   mutable std::vector<double> work;
   mutable std::vector<KernelLayer> klayers;
   mutable std::vector<double> values;  // [(station * 6 + q) * N + node]
@@ -471,36 +472,45 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
   const KernelValues hs{2.0 * (1.0 - nu0), -q0, -1.0, 0.0, -(1.0 + 2.0 * nu0), -q0};
   const std::size_t N = km.size(), nf = thickness.size(), ns = stations.size();
 
+  // The kernel's amplitudes at every node, then each station's values over its own node ranges
+  // (station-major: no per-node test of which stations need the node).
+  all_amps.resize(N * n_layers);
   for (std::size_t j = 0; j < N; ++j) {
-    const double m = km[j];
-    detail::solve_kernel(m, klayers, exp_mh.data() + j * nf, amps, work);
-    for (std::size_t sid = 0; sid < ns; ++sid) {
-      const Station& st = stations[sid];
-      if (!st.needs(j)) continue;
-      const bool finite = st.layer + 1 < n_layers;
-      LayerAmplitudes am = amps[st.layer];
-      if (st.residual) {
-        // Minus the homogeneous half-space of the top layer's material (d1 = −2ν, d2 = −1).
-        am.d1 += 2.0 * nu0;
-        am.d2 += 1.0;
+    detail::solve_kernel(km[j], klayers, exp_mh.data() + j * nf, amps, work);
+    std::copy(amps.begin(), amps.end(), all_amps.begin() + static_cast<std::ptrdiff_t>(j * n_layers));
+  }
+  for (std::size_t sid = 0; sid < ns; ++sid) {
+    const Station& st = stations[sid];
+    if (!st.integrates) continue;
+    const bool finite = st.layer + 1 < n_layers;
+    const KernelLayer& kl = klayers[st.layer];
+    const std::size_t seg_first[2] = {st.f_node, st.g_node}, seg_count[2] = {std::size_t(detail::kKernelOrder), st.g_nodes};
+    for (int seg = 0; seg < 2; ++seg) {
+      for (std::size_t j = seg_first[seg]; j < seg_first[seg] + seg_count[seg]; ++j) {
+        const double m = km[j];
+        LayerAmplitudes am = all_amps[j * n_layers + st.layer];
+        if (st.residual) {
+          // Minus the homogeneous half-space of the top layer's material (d1 = −2ν, d2 = −1).
+          am.d1 += 2.0 * nu0;
+          am.d2 += 1.0;
+        }
+        KernelValues v = detail::evaluate_modes(kl, am, finite, m * st.sigma_len, es[sid * N + j], m * st.t_len, et[sid * N + j]);
+        if (st.surface) {
+          v.U -= hs.U;  // ρ_0 = 1
+          v.V -= hs.V;
+          v.S = 0.0;  // the boundary conditions S = −1, T = 0 hold exactly for both
+          v.T = 0.0;
+          v.Sigma -= hs.Sigma;
+          v.gp -= hs.gp;
+        }
+        double* out = values.data() + sid * 6 * N + j;
+        out[0] = v.U;
+        out[N] = v.V;
+        out[2 * N] = v.S;
+        out[3 * N] = v.T;
+        out[4 * N] = v.Sigma;
+        out[5 * N] = v.gp;
       }
-      KernelValues v = detail::evaluate_modes(klayers[st.layer], am, finite, m * st.sigma_len,
-                                              es[sid * N + j], m * st.t_len, et[sid * N + j]);
-      if (st.surface) {
-        v.U -= hs.U;  // ρ_0 = 1
-        v.V -= hs.V;
-        v.S = 0.0;  // the boundary conditions S = −1, T = 0 hold exactly for both
-        v.T = 0.0;
-        v.Sigma -= hs.Sigma;
-        v.gp -= hs.gp;
-      }
-      double* out = values.data() + sid * 6 * N + j;
-      out[0] = v.U;
-      out[N] = v.V;
-      out[2 * N] = v.S;
-      out[3 * N] = v.T;
-      out[4 * N] = v.Sigma;
-      out[5 * N] = v.gp;
     }
   }
 
