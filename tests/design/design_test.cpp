@@ -69,6 +69,10 @@ json design_json(double years, int increment_days) {
           {"time", {{"start_date", "2027-04-01"}, {"design_life_years", years}, {"increment_days", increment_days}}}};
 }
 
+// The bound on fast vs exact is 0.5 %; the tests hold the method to half of it (the
+// measured differences are 1e-5 to 1.3e-3, docs/design-simulation.md).
+constexpr double kExactBound = 0.0025;
+
 double rel(double a, double b) { return std::fabs(a - b) / std::max(std::fabs(b), 1e-300); }
 
 TEST(DesignReducesToSimulate, SameDamageHistoryAsAnHvsTest) {
@@ -123,13 +127,39 @@ TEST(DesignExact, FastMethodWithinHalfAPercentOfBruteForce) {
   EXPECT_LT(fast.solves * 3, exact.solves);
   const auto& f = fast.increments.back();
   const auto& e = exact.increments.back();
-  for (std::size_t a = 0; a < 2; ++a) EXPECT_LT(rel(f.damage[a], e.damage[a]), 0.005) << a << " " << f.damage[a] << " " << e.damage[a];
-  EXPECT_LT(rel(f.pwc_percent, e.pwc_percent), 0.005);
-  EXPECT_LT(rel(f.rut_total_m, e.rut_total_m), 0.005);
-  for (std::size_t i = 0; i < 5; ++i) EXPECT_LT(rel(f.rut_m[i], e.rut_m[i]), 0.005) << i;
+  for (std::size_t a = 0; a < 2; ++a) EXPECT_LT(rel(f.damage[a], e.damage[a]), kExactBound) << a << " " << f.damage[a] << " " << e.damage[a];
+  EXPECT_LT(rel(f.pwc_percent, e.pwc_percent), kExactBound);
+  EXPECT_LT(rel(f.rut_total_m, e.rut_total_m), kExactBound);
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_LT(rel(f.rut_m[i], e.rut_m[i]), kExactBound) << i;
   std::printf("fast vs exact: damage %.2e %.2e, PWC %.2e, rut %.2e; solves %zu vs %zu\n", rel(f.damage[0], e.damage[0]),
               rel(f.damage[1], e.damage[1]), rel(f.pwc_percent, e.pwc_percent), rel(f.rut_total_m, e.rut_total_m), fast.solves,
               exact.solves);
+}
+
+// The same comparison on the bundled Sacramento example (its climate, traffic and structure),
+// shortened to its first 2 years so that the brute force takes about a second: the first years
+// carry the fastest damage and rut growth, where the interpolation matters most.
+TEST(DesignExact, FastMethodWithinHalfAPercentOfBruteForceOnTheExample) {
+  DesignProject p = irme::design::read_design_project(std::filesystem::path(IRME_SOURCE_DIR) / "examples/design-sacramento/project.json");
+  p.time.design_life_years = 2.0;
+  irme::design::DesignRunOptions o;
+  o.temperatures = irme::design::precompute_temperatures(p);
+  const auto fast = irme::design::run_design(p, o);
+  o.exact = true;
+  const auto exact = irme::design::run_design(p, o);
+  ASSERT_TRUE(fast.usable && exact.usable);
+  EXPECT_LT(fast.solves * 5, exact.solves);
+  const auto& f = fast.increments.back();
+  const auto& e = exact.increments.back();
+  EXPECT_GT(e.damage[0], 0.01);  // not trivially small
+  EXPECT_GT(e.rut_total_m, kExactBound);
+  for (std::size_t a = 0; a < 2; ++a) EXPECT_LT(rel(f.damage[a], e.damage[a]), kExactBound) << a;
+  EXPECT_LT(rel(f.pwc_percent, e.pwc_percent), kExactBound);
+  EXPECT_LT(rel(f.rut_total_m, e.rut_total_m), kExactBound);
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_LT(rel(f.rut_m[i], e.rut_m[i]), kExactBound) << i;
+  std::printf("example, 2 years, fast vs exact: damage %.2e %.2e, PWC %.2e, rut %.2e; solves %zu vs %zu\n",
+              rel(f.damage[0], e.damage[0]), rel(f.damage[1], e.damage[1]), rel(f.pwc_percent, e.pwc_percent),
+              rel(f.rut_total_m, e.rut_total_m), fast.solves, exact.solves);
 }
 
 TEST(DesignIncrements, HalvingTheIncrementChangesTheResultsByLessThanOnePercent) {
