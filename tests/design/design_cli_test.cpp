@@ -90,6 +90,9 @@ TEST_F(DesignCli, BadInputNamesTheFieldAndTheValue) {
   p = project();
   p["time"]["periods"] = {{{"start_hour", 13}, {"hours", 12}}, {{"start_hour", 1}, {"hours", 11}}};
   EXPECT_NE(bad(p).err.find("cover 23"), std::string::npos);
+  p = project();
+  p["numerics"] = {{"interface_esal", "end"}};
+  EXPECT_NE(bad(p).err.find("/numerics/interface_esal: expected \"middle\" or \"start\", got \"end\""), std::string::npos);
   // A hand-given temperature table that does not cover the life.
   write("t.csv", "hour,depth_m,temperature_C\n0,0,20\n100,0,20\n");
   p = project();

@@ -103,7 +103,8 @@ TEST(DesignReducesToSimulate, SameDamageHistoryAsAnHvsTest) {
                                {"groups", {{{"type", "single"}, {"per_truck", 1}, {"brackets", {{{"load", "80 kN"}, {"percent", 100}}}}}}}}},
                   {"time", {{"start_date", "2027-01-01"}, {"design_life_years", 48.0 / 365.0}, {"increment_days", 1},
                             {"periods", {{{"start_hour", 0}, {"hours", 24}}}}}},
-                  {"distress", {{"aging", "none"}}}};
+                  {"distress", {{"aging", "none"}}},
+                  {"numerics", {{"interface_esal", "start"}}}};  // simulate's rule, hour by hour
   DesignProject dp = irme::design::parse_design_project(d, ".");
   for (const auto& w : project.traffic.wander) dp.wander_override.push_back({w.offset_m, w.share});
   const auto r = irme::design::run_design(dp);
@@ -173,8 +174,10 @@ TEST(DesignIncrements, HalvingTheIncrementChangesTheResultsByLessThanOnePercent)
   EXPECT_LT(rel(x.cumulative_trucks, y.cumulative_trucks), 1e-12);
   for (std::size_t l = 0; l < 2; ++l) EXPECT_LT(rel(x.damage[l], y.damage[l]), 0.01) << l;
   // PWC = 100/(1 + (ω/ω50)^−b) amplifies a relative damage change by b·(1 − PWC/100) (here 2
-  // years, PWC ≈ 0.01 %: ×5); the 20-year example's numbers are in docs/design-simulation.md.
-  EXPECT_LT(rel(x.pwc_percent, y.pwc_percent), 5.0 * 1.01 * rel(x.damage[0], y.damage[0]) + 1e-12);
+  // years, PWC ≈ 0.01 %: ×5); with the interfaces' slip at the period's middle ESAL the damage
+  // changes by ~0.1 %, the PWC by ~0.25 %. The 20-year example's numbers are in
+  // docs/design-simulation.md.
+  EXPECT_LT(rel(x.pwc_percent, y.pwc_percent), 0.01);
   EXPECT_LT(rel(x.rut_total_m, y.rut_total_m), 0.01);
 }
 

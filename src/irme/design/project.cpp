@@ -122,13 +122,19 @@ Time parse_time(const json& v, const std::string& where) {
 }
 
 Numerics parse_numerics(const json& v, const std::string& where) {
-  check_keys(v, {"exact", "reference_loads", "slipped_below", "full_bond", "full_slip", "max_damage", "strain_floor_microstrain"}, where);
+  check_keys(v, {"exact", "reference_loads", "interface_esal", "slipped_below", "full_bond", "full_slip", "max_damage", "strain_floor_microstrain"},
+             where);
   Numerics n;
   if (auto e = v.find("exact"); e != v.end()) {
     if (!e->is_boolean()) throw InputError(child_pointer(where, "exact"), "expected true or false, got " + e->dump());
     n.exact = e->get<bool>();
   }
   n.reference_loads = integer_field(v, "reference_loads", where, 5, 2, 12);
+  if (v.contains("interface_esal")) {
+    const std::string s = io::string_field(v, "interface_esal", where);
+    if (s == "start") n.interface_esal_at_middle = false;
+    else if (s != "middle") throw InputError(child_pointer(where, "interface_esal"), "expected \"middle\" or \"start\", got \"" + s + "\"");
+  }
   simulate::read_slip_and_damage_settings(v, where, n.settings);
   return n;
 }

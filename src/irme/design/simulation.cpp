@@ -416,8 +416,14 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
           prec.temperature_C[a] = T[a];
         }
         for (std::size_t j = 0; j < sublayers.size(); ++j) T_sub[j] = period_mean(sublayers[j].z_mid_m);
+        const double day_trucks = inc_trucks;  // trucks of the increment; the period takes its shares
+        double esal = 0.0;  // the period's ESAL (traffic does not depend on the state)
+        for (std::size_t g = 0; g < G; ++g)
+          for (std::size_t b = 0; b < tr.groups[g].brackets.size(); ++b)
+            esal += day_trucks * passes[per][g] * tr.groups[g].brackets[b].share * esal_pass[g][b];
+        const double esal_k = p.numerics.interface_esal_at_middle ? s.esal + 0.5 * esal : s.esal;
         for (std::size_t i = 0; i + 1 < n; ++i) {
-          k[i] = materials::interface_k(layers[i].spec.interface_below, s.esal);
+          k[i] = materials::interface_k(layers[i].spec.interface_below, esal_k);
           bond[i] = materials::bond_degree(k[i], set.full_slip_Pa_per_m, set.full_bond_Pa_per_m);
         }
         // Unbound moduli top down at dual-wheel load P (= 2 × tyre load) × the seasonal factor.
@@ -461,7 +467,6 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         prec.critical_microstrain.assign(n, std::vector<double>(G, kNaN));
         prec.damage_increment.assign(n, 0.0);
         prec.rut_increment_m.assign(n, 0.0);
-        const double day_trucks = inc_trucks;  // trucks of the increment; the period takes its shares
 
         // Fatigue (time hardening): each asphalt layer driven by the bottom of its bonded asphalt
         // group; the period's loads as equivalent loads at the reference strain (exact: MNp ∝ ε^β).
@@ -557,11 +562,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
           trial.delta_m[j] = d1;
           prec.rut_increment_m[u.layer] += d1 - s.delta_m[j];
         }
-        double esal = 0.0, trucks = 0.0;
-        for (std::size_t g = 0; g < G; ++g)
-          for (std::size_t b = 0; b < tr.groups[g].brackets.size(); ++b)
-            esal += day_trucks * passes[per][g] * tr.groups[g].brackets[b].share * esal_pass[g][b];
-        trucks = prec.trucks;
+        const double trucks = prec.trucks;
         trial.trucks += trucks;
         trial.esal += esal;
         // Checks; the period's result is the next period's start.
