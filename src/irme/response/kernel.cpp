@@ -23,33 +23,42 @@ inline Col apply_lower(const KernelLayer& L, double khat, const Col& v) {
 }
 
 // Solves M·X = B for 4×4 M (row-major, destroyed) and 4×2 B (overwritten by X), partial pivoting.
+// The loops are unrolled (fixed sizes; the same operations in the same order).
 inline void solve4x2(double M[4][4], double B[4][2]) {
   double inv_diag[4];
+  #pragma GCC unroll 4
   for (int c = 0; c < 4; ++c) {
     int p = c;
     double best = std::fabs(M[c][c]);
+    #pragma GCC unroll 4
     for (int r = c + 1; r < 4; ++r) {
       const double v = std::fabs(M[r][c]);
       if (v > best) { best = v; p = r; }
     }
     if (p != c) {
+      #pragma GCC unroll 4
       for (int k = 0; k < 4; ++k) std::swap(M[c][k], M[p][k]);
       std::swap(B[c][0], B[p][0]);
       std::swap(B[c][1], B[p][1]);
     }
     const double inv = 1.0 / M[c][c];
     inv_diag[c] = inv;
+    #pragma GCC unroll 4
     for (int r = c + 1; r < 4; ++r) {
       const double f = M[r][c] * inv;
       if (f == 0.0) continue;
+      #pragma GCC unroll 4
       for (int k = c + 1; k < 4; ++k) M[r][k] -= f * M[c][k];
       B[r][0] -= f * B[c][0];
       B[r][1] -= f * B[c][1];
     }
   }
+  #pragma GCC unroll 4
   for (int c = 3; c >= 0; --c) {
+    #pragma GCC unroll 4
     for (int j = 0; j < 2; ++j) {
       double s = B[c][j];
+      #pragma GCC unroll 4
       for (int k = c + 1; k < 4; ++k) s -= M[c][k] * B[k][j];
       B[c][j] = s * inv_diag[c];
     }
