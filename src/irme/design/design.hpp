@@ -139,7 +139,10 @@ DesignProject parse_design_project(const json& document, const std::filesystem::
 // Run.
 
 // Hourly temperatures for the whole life at the depths the project needs (computed once; may be
-// shared between runs whose layer depths differ: values are interpolated in depth).
+// shared between runs whose layer depths differ: values are interpolated in depth). From the
+// climate model only the hours a run reads are kept (the first year and the days of each
+// increment's periods), so share it only between runs with the same `time` settings; reading
+// another hour throws std::out_of_range.
 std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const DesignProject& project);
 
 struct DesignRunOptions {
