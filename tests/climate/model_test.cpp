@@ -272,3 +272,35 @@ TEST(ClimateModel, ConvergedOnGreensboroAndAThinSection) {
 }
 
 }  // namespace
+
+namespace {
+
+// Keeping only some hours (what the design run does) keeps exactly the full run's values at those
+// hours and refuses the others.
+TEST(ClimateModel, KeptHoursAreTheFullRunsValues) {
+  ClimateSpec spec;
+  spec.weather = weather_of(sine_air, 2.0);
+  spec.deep_depth_m = 4.0;
+  const std::vector<ThermalLayer> layers{{"asphalt", 0.15, {1.5, 2.1e6}, std::nullopt}, {"base", 1.0, {1.6, 2.0e6}, std::nullopt}};
+  const std::vector<double> depths{0.0, 0.05, 0.15, 0.4};
+  std::vector<bool> keep(2 * kHoursPerYear, false);
+  for (std::size_t h = 100; h < 124; ++h) keep[h] = true;
+  for (std::size_t h = kHoursPerYear + 5000; h < kHoursPerYear + 5048; ++h) keep[h] = true;
+  const auto full = compute_temperatures(layers, spec, 2, depths);
+  const auto some = compute_temperatures(layers, spec, 2, depths, {}, &keep);
+  ASSERT_EQ(some.hours(), full.hours());
+  std::size_t checked = 0;
+  for (std::size_t h = 0; h < keep.size(); ++h) {
+    EXPECT_EQ(some.kept(h), bool(keep[h]));
+    if (!keep[h]) continue;
+    for (std::size_t d = 0; d < depths.size(); ++d) EXPECT_EQ(some.at(h, d), full.at(h, d)) << h << " " << d;
+    EXPECT_EQ(some.at_depth(h, 0.1), full.at_depth(h, 0.1));
+    ++checked;
+  }
+  EXPECT_EQ(checked, 72u);
+  EXPECT_NE(full.at(110, 0), full.at(kHoursPerYear + 5010, 0));  // not a constant field
+  EXPECT_THROW(some.at(99, 0), std::out_of_range);
+  EXPECT_THROW(some.at_depth(kHoursPerYear + 5048, 0.1), std::out_of_range);
+}
+
+}  // namespace
