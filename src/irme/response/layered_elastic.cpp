@@ -139,6 +139,7 @@ struct Station {
   int first_j = 0;
   std::size_t n_geo = 0;
   bool integrates = false;
+  bool vertical_only = true;  // every point evaluated here is vertical-only: T and g' unused
   // Node ranges [f_node, f_node + kKernelOrder) and [g_node, g_node + g_nodes) in the model's
   // node layout.
   std::size_t f_node = 0, g_node = 0, g_nodes = 0;
@@ -332,7 +333,10 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
   int e_min = 0, e_end = 0;  // geometric panels G_e for e_min <= e < e_end
   std::vector<int> first_exponents;
   std::vector<char> used(stations.size(), 0);
-  for (const Pair& pr : pairs) used[pr.station] = 1;
+  for (const Pair& pr : pairs) {
+    used[pr.station] = 1;
+    if (!points[pr.point].vertical_only) stations[pr.station].vertical_only = false;
+  }
   for (std::size_t sid = 0; sid < stations.size(); ++sid) {
     Station& st = stations[sid];
     if (!used[sid]) continue;  // every pair of the point went to its split (residual) station
@@ -484,6 +488,9 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
     if (!st.integrates) continue;
     const bool finite = st.layer + 1 < n_layers;
     const KernelLayer& kl = klayers[st.layer];
+    // Only the values some pair integrates are stored (U, V: displacements; T, g': not for
+    // vertical-only stations).
+    const bool store_uv = options.displacements, store_tg = !st.vertical_only;
     const std::size_t seg_first[2] = {st.f_node, st.g_node}, seg_count[2] = {std::size_t(detail::kKernelOrder), st.g_nodes};
     for (int seg = 0; seg < 2; ++seg) {
       for (std::size_t j = seg_first[seg]; j < seg_first[seg] + seg_count[seg]; ++j) {
@@ -504,12 +511,16 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
           v.gp -= hs.gp;
         }
         double* out = values.data() + sid * 6 * N + j;
-        out[0] = v.U;
-        out[N] = v.V;
+        if (store_uv) {
+          out[0] = v.U;
+          out[N] = v.V;
+        }
         out[2 * N] = v.S;
-        out[3 * N] = v.T;
         out[4 * N] = v.Sigma;
-        out[5 * N] = v.gp;
+        if (store_tg) {
+          out[3 * N] = v.T;
+          out[5 * N] = v.gp;
+        }
       }
     }
   }
