@@ -69,6 +69,10 @@ json design_json(double years, int increment_days) {
           {"time", {{"start_date", "2027-04-01"}, {"design_life_years", years}, {"increment_days", increment_days}}}};
 }
 
+// The bound on fast vs exact is 0.5 %; the tests hold the method to half of it (the
+// measured differences are 1e-5 to 1.3e-3, docs/design-simulation.md).
+constexpr double kExactBound = 0.0025;
+
 double rel(double a, double b) { return std::fabs(a - b) / std::max(std::fabs(b), 1e-300); }
 
 TEST(DesignReducesToSimulate, SameDamageHistoryAsAnHvsTest) {
@@ -99,7 +103,8 @@ TEST(DesignReducesToSimulate, SameDamageHistoryAsAnHvsTest) {
                                {"groups", {{{"type", "single"}, {"per_truck", 1}, {"brackets", {{{"load", "80 kN"}, {"percent", 100}}}}}}}}},
                   {"time", {{"start_date", "2027-01-01"}, {"design_life_years", 48.0 / 365.0}, {"increment_days", 1},
                             {"periods", {{{"start_hour", 0}, {"hours", 24}}}}}},
-                  {"distress", {{"aging", "none"}}}};
+                  {"distress", {{"aging", "none"}}},
+                  {"numerics", {{"interface_esal", "start"}}}};  // simulate's rule, hour by hour
   DesignProject dp = irme::design::parse_design_project(d, ".");
   for (const auto& w : project.traffic.wander) dp.wander_override.push_back({w.offset_m, w.share});
   const auto r = irme::design::run_design(dp);
@@ -123,13 +128,39 @@ TEST(DesignExact, FastMethodWithinHalfAPercentOfBruteForce) {
   EXPECT_LT(fast.solves * 3, exact.solves);
   const auto& f = fast.increments.back();
   const auto& e = exact.increments.back();
-  for (std::size_t a = 0; a < 2; ++a) EXPECT_LT(rel(f.damage[a], e.damage[a]), 0.005) << a << " " << f.damage[a] << " " << e.damage[a];
-  EXPECT_LT(rel(f.pwc_percent, e.pwc_percent), 0.005);
-  EXPECT_LT(rel(f.rut_total_m, e.rut_total_m), 0.005);
-  for (std::size_t i = 0; i < 5; ++i) EXPECT_LT(rel(f.rut_m[i], e.rut_m[i]), 0.005) << i;
+  for (std::size_t a = 0; a < 2; ++a) EXPECT_LT(rel(f.damage[a], e.damage[a]), kExactBound) << a << " " << f.damage[a] << " " << e.damage[a];
+  EXPECT_LT(rel(f.pwc_percent, e.pwc_percent), kExactBound);
+  EXPECT_LT(rel(f.rut_total_m, e.rut_total_m), kExactBound);
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_LT(rel(f.rut_m[i], e.rut_m[i]), kExactBound) << i;
   std::printf("fast vs exact: damage %.2e %.2e, PWC %.2e, rut %.2e; solves %zu vs %zu\n", rel(f.damage[0], e.damage[0]),
               rel(f.damage[1], e.damage[1]), rel(f.pwc_percent, e.pwc_percent), rel(f.rut_total_m, e.rut_total_m), fast.solves,
               exact.solves);
+}
+
+// The same comparison on the bundled Sacramento example (its climate, traffic and structure),
+// shortened to its first 2 years so that the brute force takes about a second: the first years
+// carry the fastest damage and rut growth, where the interpolation matters most.
+TEST(DesignExact, FastMethodWithinHalfAPercentOfBruteForceOnTheExample) {
+  DesignProject p = irme::design::read_design_project(std::filesystem::path(IRME_SOURCE_DIR) / "examples/design-sacramento/project.json");
+  p.time.design_life_years = 2.0;
+  irme::design::DesignRunOptions o;
+  o.temperatures = irme::design::precompute_temperatures(p);
+  const auto fast = irme::design::run_design(p, o);
+  o.exact = true;
+  const auto exact = irme::design::run_design(p, o);
+  ASSERT_TRUE(fast.usable && exact.usable);
+  EXPECT_LT(fast.solves * 5, exact.solves);
+  const auto& f = fast.increments.back();
+  const auto& e = exact.increments.back();
+  EXPECT_GT(e.damage[0], 0.01);  // not trivially small
+  EXPECT_GT(e.rut_total_m, kExactBound);
+  for (std::size_t a = 0; a < 2; ++a) EXPECT_LT(rel(f.damage[a], e.damage[a]), kExactBound) << a;
+  EXPECT_LT(rel(f.pwc_percent, e.pwc_percent), kExactBound);
+  EXPECT_LT(rel(f.rut_total_m, e.rut_total_m), kExactBound);
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_LT(rel(f.rut_m[i], e.rut_m[i]), kExactBound) << i;
+  std::printf("example, 2 years, fast vs exact: damage %.2e %.2e, PWC %.2e, rut %.2e; solves %zu vs %zu\n",
+              rel(f.damage[0], e.damage[0]), rel(f.damage[1], e.damage[1]), rel(f.pwc_percent, e.pwc_percent),
+              rel(f.rut_total_m, e.rut_total_m), fast.solves, exact.solves);
 }
 
 TEST(DesignIncrements, HalvingTheIncrementChangesTheResultsByLessThanOnePercent) {
@@ -143,8 +174,10 @@ TEST(DesignIncrements, HalvingTheIncrementChangesTheResultsByLessThanOnePercent)
   EXPECT_LT(rel(x.cumulative_trucks, y.cumulative_trucks), 1e-12);
   for (std::size_t l = 0; l < 2; ++l) EXPECT_LT(rel(x.damage[l], y.damage[l]), 0.01) << l;
   // PWC = 100/(1 + (ω/ω50)^−b) amplifies a relative damage change by b·(1 − PWC/100) (here 2
-  // years, PWC ≈ 0.01 %: ×5); the 20-year example's numbers are in docs/design-simulation.md.
-  EXPECT_LT(rel(x.pwc_percent, y.pwc_percent), 5.0 * 1.01 * rel(x.damage[0], y.damage[0]) + 1e-12);
+  // years, PWC ≈ 0.01 %: ×5); with the interfaces' slip at the period's middle ESAL the damage
+  // changes by ~0.1 %, the PWC by ~0.25 %. The 20-year example's numbers are in
+  // docs/design-simulation.md.
+  EXPECT_LT(rel(x.pwc_percent, y.pwc_percent), 0.01);
   EXPECT_LT(rel(x.rut_total_m, y.rut_total_m), 0.01);
 }
 

@@ -93,6 +93,10 @@ struct Limits {
 struct Numerics {
   bool exact = false;       // brute force: one solve per distinct tyre load × period
   int reference_loads = 5;  // solves per period in the fast method (tyre loads, log-spaced)
+  // Cumulative ESAL at which a period's interface stiffnesses (slip tables) are taken: the middle
+  // of the period (start + half the period's ESAL, known in advance: the midpoint rule) or its
+  // start ("interface_esal": "start", what `simulate` does hour by hour).
+  bool interface_esal_at_middle = true;
   simulate::SimulationSettings settings;  // max_damage, strain floor, interface thresholds
 };
 
@@ -135,7 +139,10 @@ DesignProject parse_design_project(const json& document, const std::filesystem::
 // Run.
 
 // Hourly temperatures for the whole life at the depths the project needs (computed once; may be
-// shared between runs whose layer depths differ: values are interpolated in depth).
+// shared between runs whose layer depths differ: values are interpolated in depth). From the
+// climate model only the hours a run reads are kept (the first year and the days of each
+// increment's periods), so share it only between runs with the same `time` settings; reading
+// another hour throws std::out_of_range.
 std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const DesignProject& project);
 
 struct DesignRunOptions {

@@ -117,8 +117,26 @@ std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const 
     const std::int64_t offset = std::int64_t(day_of_year(p.time.start) - 1) * 24;
     const std::int64_t hours_needed = offset + (p.life_days() + 2) * 24;
     const int years = static_cast<int>((hours_needed + climate::kHoursPerYear - 1) / climate::kHoursPerYear);
+    // Only the hours the run reads are kept (the model still steps through every hour): the first
+    // year (aging's driving temperature), and for each increment the days its periods read — the
+    // representative day and the two after it (periods after midnight, hours past 24:00), or every
+    // day of the increment and the two after it for increment-mean temperatures.
+    const std::size_t reported = static_cast<std::size_t>(years) * climate::kHoursPerYear;
+    std::vector<bool> keep(reported, false);
+    const auto keep_days = [&](std::int64_t first, std::int64_t last) {
+      for (std::int64_t h = offset + first * 24; h < offset + (last + 1) * 24; ++h)
+        if (h >= 0 && h < std::int64_t(reported)) keep[static_cast<std::size_t>(h)] = true;
+    };
+    keep_days(0, 364);
+    for (std::size_t inc = 0; inc < p.increments(); ++inc) {
+      const std::int64_t d0 = std::int64_t(inc) * p.time.increment_days;
+      const std::int64_t d1 = std::min<std::int64_t>(d0 + p.time.increment_days, p.life_days());
+      const std::int64_t mid = d0 + (d1 - d0) / 2;
+      if (p.time.increment_mean_temperatures) keep_days(d0, d1 + 1);
+      else keep_days(mid, mid + 2);
+    }
     auto history = std::make_shared<const climate::TemperatureHistory>(
-        climate::compute_temperatures(layers, p.temperature.climate, years, depths));
+        climate::compute_temperatures(layers, p.temperature.climate, years, depths, {}, &keep));
     return std::make_shared<ClimateTemperatures>(std::move(history), offset);
   }
   auto spec = std::make_shared<simulate::TemperatureSpec>(p.temperature.spec);
@@ -399,8 +417,14 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
           prec.temperature_C[a] = T[a];
         }
         for (std::size_t j = 0; j < sublayers.size(); ++j) T_sub[j] = period_mean(sublayers[j].z_mid_m);
+        const double day_trucks = inc_trucks;  // trucks of the increment; the period takes its shares
+        double esal = 0.0;  // the period's ESAL (traffic does not depend on the state)
+        for (std::size_t g = 0; g < G; ++g)
+          for (std::size_t b = 0; b < tr.groups[g].brackets.size(); ++b)
+            esal += day_trucks * passes[per][g] * tr.groups[g].brackets[b].share * esal_pass[g][b];
+        const double esal_k = p.numerics.interface_esal_at_middle ? s.esal + 0.5 * esal : s.esal;
         for (std::size_t i = 0; i + 1 < n; ++i) {
-          k[i] = materials::interface_k(layers[i].spec.interface_below, s.esal);
+          k[i] = materials::interface_k(layers[i].spec.interface_below, esal_k);
           bond[i] = materials::bond_degree(k[i], set.full_slip_Pa_per_m, set.full_bond_Pa_per_m);
         }
         // Unbound moduli top down at dual-wheel load P (= 2 × tyre load) × the seasonal factor.
@@ -444,7 +468,6 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         prec.critical_microstrain.assign(n, std::vector<double>(G, kNaN));
         prec.damage_increment.assign(n, 0.0);
         prec.rut_increment_m.assign(n, 0.0);
-        const double day_trucks = inc_trucks;  // trucks of the increment; the period takes its shares
 
         // Fatigue (time hardening): each asphalt layer driven by the bottom of its bonded asphalt
         // group; the period's loads as equivalent loads at the reference strain (exact: MNp ∝ ε^β).
@@ -540,11 +563,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
           trial.delta_m[j] = d1;
           prec.rut_increment_m[u.layer] += d1 - s.delta_m[j];
         }
-        double esal = 0.0, trucks = 0.0;
-        for (std::size_t g = 0; g < G; ++g)
-          for (std::size_t b = 0; b < tr.groups[g].brackets.size(); ++b)
-            esal += day_trucks * passes[per][g] * tr.groups[g].brackets[b].share * esal_pass[g][b];
-        trucks = prec.trucks;
+        const double trucks = prec.trucks;
         trial.trucks += trucks;
         trial.esal += esal;
         // Checks; the period's result is the next period's start.

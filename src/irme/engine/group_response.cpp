@@ -23,6 +23,7 @@ response::ResponseModel make_model(const response::Structure& layout, double F, 
                                    const std::vector<response::EvaluationPoint>& pts) {
   response::SolverOptions o;
   o.principal_values = false;  // the groups' superposed tensors are solved below
+  o.displacements = false;     // strains only
   return response::ResponseModel(layout, {response::CircularLoad::from_force_pressure(0.0, 0.0, F, p)}, pts, o);
 }
 
@@ -54,7 +55,9 @@ Plan make_plan(const std::vector<StrainStation>& stations, const std::vector<Gro
             auto it = point_of.find(key);
             if (it == point_of.end()) {
               it = point_of.emplace(key, plan.points.size()).first;
-              plan.points.push_back({dx, dy, stations[s].z_m, stations[s].layer});
+              response::EvaluationPoint pt{dx, dy, stations[s].z_m, stations[s].layer};
+              pt.vertical_only = stations[s].component == StrainComponent::vertical_compression;
+              plan.points.push_back(pt);
             }
             t.push_back({it->second, mirror_x, mirror_y});
           }
@@ -88,7 +91,8 @@ GroupResponder::GroupResponder(const response::Structure& layout, std::vector<St
 }
 
 void GroupResponder::solve(const response::Structure& s, std::vector<double>& out) const {
-  const auto r = model_.solve(s);
+  model_.solve(s, responses_);
+  const auto& r = responses_;
   out.resize(size_);
   for (std::size_t st = 0; st < stations_.size(); ++st) {
     const bool principal = stations_[st].component == StrainComponent::max_principal;

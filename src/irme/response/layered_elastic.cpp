@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <numbers>
 #include <string>
@@ -47,6 +48,58 @@ inline double dot(const double* a, const double* b, std::size_t n) {
   return (s0 + s1) + (s2 + s3);
 }
 
+// The four stress integrals of one pair over one node range in one pass: Σ v_S·w0, Σ v_T·w1,
+// Σ v_Σ·w0, Σ v_D·w2, each summed as dot() sums (accumulator k takes the nodes i ≡ k mod 4, then
+// (s0 + s1) + (s2 + s3)), so the results are dot()'s to the last bit. Written with four-lane
+// vectors (GCC/Clang vector extensions; lane k is accumulator k), so that the seven streams do
+// not spill registers; on x86-64 an AVX2 clone is chosen at run time where the CPU has it (no
+// FMA: every lane rounds as the scalar code, so the result does not depend on the CPU).
+// n is a multiple of 4 (kKernelOrder nodes per panel).
+typedef double v4d __attribute__((vector_size(32)));
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__ELF__)
+#define IRME_DOT_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define IRME_DOT_CLONES
+#endif
+IRME_DOT_CLONES void dot_stress(const double* vS, const double* vT, const double* vSig, const double* vD, const double* w0,
+                                const double* w1, const double* w2, std::size_t n, double out[4]) {
+  static_assert(detail::kKernelOrder % 4 == 0);
+  v4d a = {0, 0, 0, 0}, b = a, c = a, d = a;
+  for (std::size_t i = 0; i + 4 <= n; i += 4) {
+    v4d w, x, y, sT, wT, sD, wD;
+    std::memcpy(&w, w0 + i, sizeof w);
+    std::memcpy(&x, vS + i, sizeof x);
+    std::memcpy(&y, vSig + i, sizeof y);
+    std::memcpy(&sT, vT + i, sizeof sT);
+    std::memcpy(&wT, w1 + i, sizeof wT);
+    std::memcpy(&sD, vD + i, sizeof sD);
+    std::memcpy(&wD, w2 + i, sizeof wD);
+    a += x * w;
+    c += y * w;
+    b += sT * wT;
+    d += sD * wD;
+  }
+  out[0] = (a[0] + a[1]) + (a[2] + a[3]);
+  out[1] = (b[0] + b[1]) + (b[2] + b[3]);
+  out[2] = (c[0] + c[1]) + (c[2] + c[3]);
+  out[3] = (d[0] + d[1]) + (d[2] + d[3]);
+}
+
+// The two integrals of the vertical strain, Σ v_S·w0 and Σ v_Σ·w0 (as dot_stress()).
+IRME_DOT_CLONES void dot_vertical(const double* vS, const double* vSig, const double* w0, std::size_t n, double out[2]) {
+  v4d a = {0, 0, 0, 0}, c = a;
+  for (std::size_t i = 0; i + 4 <= n; i += 4) {
+    v4d w, x, y;
+    std::memcpy(&w, w0 + i, sizeof w);
+    std::memcpy(&x, vS + i, sizeof x);
+    std::memcpy(&y, vSig + i, sizeof y);
+    a += x * w;
+    c += y * w;
+  }
+  out[0] = (a[0] + a[1]) + (a[2] + a[3]);
+  out[1] = (c[0] + c[1]) + (c[2] + c[3]);
+}
+
 // Odemark equivalent depth of the structure on the half-space's modulus.
 double equivalent_depth(const Structure& s) {
   const double En = s.layers.back().modulus_Pa;
@@ -86,6 +139,7 @@ struct Station {
   int first_j = 0;
   std::size_t n_geo = 0;
   bool integrates = false;
+  bool vertical_only = true;  // every point evaluated here is vertical-only: T and g' unused
   // Node ranges [f_node, f_node + kKernelOrder) and [g_node, g_node + g_nodes) in the model's
   // node layout.
   std::size_t f_node = 0, g_node = 0, g_nodes = 0;
@@ -126,15 +180,17 @@ struct ResponseModel::Impl {
 
   // Scratch (solve() is const but reuses these; one object per thread).
   mutable std::vector<LayerAmplitudes> amps;
+  mutable std::vector<LayerAmplitudes> all_amps;  // [node * n_layers + layer]
   mutable std::vector<double> work;
   mutable std::vector<KernelLayer> klayers;
   mutable std::vector<double> values;  // [(station * 6 + q) * N + node]
+  mutable std::vector<std::array<double, 9>> acc;  // per point and side: ux uy uz sxx syy szz sxy sxz syz
 
   SolverOptions options;
   double grid_heq = 0.0;  // equivalent depth the grid was laid out for
 
   void build(const Structure& s, const SolverOptions& o);
-  std::vector<PointResponse> run(const Structure& s);
+  void run(const Structure& s, std::vector<PointResponse>& out);
 };
 
 void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
@@ -277,7 +333,10 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
   int e_min = 0, e_end = 0;  // geometric panels G_e for e_min <= e < e_end
   std::vector<int> first_exponents;
   std::vector<char> used(stations.size(), 0);
-  for (const Pair& pr : pairs) used[pr.station] = 1;
+  for (const Pair& pr : pairs) {
+    used[pr.station] = 1;
+    if (!points[pr.point].vertical_only) stations[pr.station].vertical_only = false;
+  }
   for (std::size_t sid = 0; sid < stations.size(); ++sid) {
     Station& st = stations[sid];
     if (!used[sid]) continue;  // every pair of the point went to its split (residual) station
@@ -379,7 +438,7 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
   values.assign(stations.size() * 6 * N, 0.0);
 }
 
-std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) {
+void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& out) {
   s.validate();
   if (s.layers.size() != n_layers) {
     throw InputError("/layers", fmt::format("ResponseModel was built for {} layers, got {}", n_layers,
@@ -417,42 +476,59 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) {
   const KernelValues hs{2.0 * (1.0 - nu0), -q0, -1.0, 0.0, -(1.0 + 2.0 * nu0), -q0};
   const std::size_t N = km.size(), nf = thickness.size(), ns = stations.size();
 
+  // The kernel's amplitudes at every node, then each station's values over its own node ranges
+  // (station-major: no per-node test of which stations need the node).
+  all_amps.resize(N * n_layers);
   for (std::size_t j = 0; j < N; ++j) {
-    const double m = km[j];
-    detail::solve_kernel(m, klayers, exp_mh.data() + j * nf, amps, work);
-    for (std::size_t sid = 0; sid < ns; ++sid) {
-      const Station& st = stations[sid];
-      if (!st.needs(j)) continue;
-      const bool finite = st.layer + 1 < n_layers;
-      LayerAmplitudes am = amps[st.layer];
-      if (st.residual) {
-        // Minus the homogeneous half-space of the top layer's material (d1 = −2ν, d2 = −1).
-        am.d1 += 2.0 * nu0;
-        am.d2 += 1.0;
+    detail::solve_kernel(km[j], klayers, exp_mh.data() + j * nf, amps, work);
+    std::copy(amps.begin(), amps.end(), all_amps.begin() + static_cast<std::ptrdiff_t>(j * n_layers));
+  }
+  for (std::size_t sid = 0; sid < ns; ++sid) {
+    const Station& st = stations[sid];
+    if (!st.integrates) continue;
+    const bool finite = st.layer + 1 < n_layers;
+    const KernelLayer& kl = klayers[st.layer];
+    // Only the values some pair integrates are stored (U, V: displacements; T, g': not for
+    // vertical-only stations).
+    const bool store_uv = options.displacements, store_tg = !st.vertical_only;
+    const std::size_t seg_first[2] = {st.f_node, st.g_node}, seg_count[2] = {std::size_t(detail::kKernelOrder), st.g_nodes};
+    for (int seg = 0; seg < 2; ++seg) {
+      for (std::size_t j = seg_first[seg]; j < seg_first[seg] + seg_count[seg]; ++j) {
+        const double m = km[j];
+        LayerAmplitudes am = all_amps[j * n_layers + st.layer];
+        if (st.residual) {
+          // Minus the homogeneous half-space of the top layer's material (d1 = −2ν, d2 = −1).
+          am.d1 += 2.0 * nu0;
+          am.d2 += 1.0;
+        }
+        KernelValues v = detail::evaluate_modes(kl, am, finite, m * st.sigma_len, es[sid * N + j], m * st.t_len, et[sid * N + j]);
+        if (st.surface) {
+          v.U -= hs.U;  // ρ_0 = 1
+          v.V -= hs.V;
+          v.S = 0.0;  // the boundary conditions S = −1, T = 0 hold exactly for both
+          v.T = 0.0;
+          v.Sigma -= hs.Sigma;
+          v.gp -= hs.gp;
+        }
+        double* out = values.data() + sid * 6 * N + j;
+        if (store_uv) {
+          out[0] = v.U;
+          out[N] = v.V;
+        }
+        out[2 * N] = v.S;
+        out[4 * N] = v.Sigma;
+        if (store_tg) {
+          out[3 * N] = v.T;
+          out[5 * N] = v.gp;
+        }
       }
-      KernelValues v = detail::evaluate_modes(klayers[st.layer], am, finite, m * st.sigma_len,
-                                              es[sid * N + j], m * st.t_len, et[sid * N + j]);
-      if (st.surface) {
-        v.U -= hs.U;  // ρ_0 = 1
-        v.V -= hs.V;
-        v.S = 0.0;  // the boundary conditions S = −1, T = 0 hold exactly for both
-        v.T = 0.0;
-        v.Sigma -= hs.Sigma;
-        v.gp -= hs.gp;
-      }
-      double* out = values.data() + sid * 6 * N + j;
-      out[0] = v.U;
-      out[N] = v.V;
-      out[2 * N] = v.S;
-      out[3 * N] = v.T;
-      out[4 * N] = v.Sigma;
-      out[5 * N] = v.gp;
     }
   }
 
-  std::vector<PointResponse> out(points.size());
-  std::vector<std::array<double, 9>> acc(2 * points.size());  // ux uy uz sxx syy szz sxy sxz syz
+  out.resize(points.size());
+  acc.resize(2 * points.size());
   for (auto& a : acc) a.fill(0.0);
+  const bool displacements = options.displacements;
   for (const Pair& pr : pairs) {
     const detail::RadialWeights& W = radial[pr.radial];
     const Station& pst = stations[pr.station];
@@ -464,12 +540,30 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) {
       return dot(vq + pst.f_node, w.data() + pst.f_node, detail::kKernelOrder) +
              dot(vq + pst.g_node, w.data() + pst.g_node, pst.g_nodes);
     };
-    const double iU = integral(0, W.w0m);
-    const double iV = integral(1, W.w1m);
-    const double iS = integral(2, W.w0);
-    const double iT = integral(3, W.w1);
-    const double iSig = integral(4, W.w0);
-    const double iD = integral(5, W.w2);
+    const double iU = displacements ? integral(0, W.w0m) : 0.0;
+    const double iV = displacements ? integral(1, W.w1m) : 0.0;
+    double iS = 0.0, iT = 0.0, iSig = 0.0, iD = 0.0;
+    const bool vertical = points[pr.point].vertical_only;
+    if (pst.integrates && vertical) {
+      double f[2], g[2];
+      dot_vertical(v + 2 * N + pst.f_node, v + 4 * N + pst.f_node, W.w0.data() + pst.f_node, detail::kKernelOrder, f);
+      dot_vertical(v + 2 * N + pst.g_node, v + 4 * N + pst.g_node, W.w0.data() + pst.g_node, pst.g_nodes, g);
+      iS = f[0] + g[0];
+      iSig = f[1] + g[1];
+    } else if (pst.integrates) {
+      double f[4], g[4];
+      const std::size_t nf = detail::kKernelOrder, nodes[2] = {pst.f_node, pst.g_node}, lens[2] = {nf, pst.g_nodes};
+      double* res[2] = {f, g};
+      for (int seg = 0; seg < 2; ++seg) {
+        const std::size_t o = nodes[seg];
+        dot_stress(v + 2 * N + o, v + 3 * N + o, v + 4 * N + o, v + 5 * N + o, W.w0.data() + o, W.w1.data() + o,
+                   W.w2.data() + o, lens[seg], res[seg]);
+      }
+      iS = f[0] + g[0];
+      iT = f[1] + g[1];
+      iSig = f[2] + g[2];
+      iD = f[3] + g[3];
+    }
     const CircularLoad& ld = loads[pr.load];
     const double pa = ld.pressure_Pa * ld.radius_m;
     double uz = pa * iU / (2.0 * Gref), ur = pa * iV / (2.0 * Gref);
@@ -492,11 +586,17 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) {
       ssum += srr + stt;
       sdiff += srr - stt;
     }
+    if (!displacements) uz = ur = 0.0;
     const double c2 = pr.c * pr.c - pr.s * pr.s, s2 = 2.0 * pr.c * pr.s;
     auto& a = acc[2 * pr.point + pr.side];
     a[0] += ur * pr.c;
     a[1] += ur * pr.s;
     a[2] += uz;
+    if (vertical) {  // a[3] holds the in-plane sum
+      a[3] += ssum;
+      a[5] += szz;
+      continue;
+    }
     a[3] += 0.5 * (ssum + sdiff * c2);
     a[4] += 0.5 * (ssum - sdiff * c2);
     a[5] += szz;
@@ -513,17 +613,27 @@ std::vector<PointResponse> ResponseModel::Impl::run(const Structure& s) {
     const Station& st = stations[point_station[p][0]];
     R.layer = static_cast<int>(st.layer) + 1;
     R.displacement_m = {a[0], a[1], a[2]};
-    R.stress_Pa = {a[3], a[4], a[5], a[6], a[7], a[8]};
     const double E = s.layers[st.layer].modulus_Pa, nu = s.layers[st.layer].poisson;
+    if (points[p].vertical_only) {
+      const double c1 = (1.0 + nu) / E, c0 = nu / E;
+      R.stress_Pa = {0.0, 0.0, a[5], 0.0, 0.0, 0.0};
+      R.strain = {0.0, 0.0, c1 * a[5] - c0 * (a[3] + a[5]), 0.0, 0.0, 0.0};
+      R.principal_stress_Pa = {};
+      R.principal_strain = {};
+      continue;
+    }
+    R.stress_Pa = {a[3], a[4], a[5], a[6], a[7], a[8]};
     const double tr = a[3] + a[4] + a[5];
     const double c1 = (1.0 + nu) / E, c0 = nu / E;
     R.strain = {c1 * a[3] - c0 * tr, c1 * a[4] - c0 * tr, c1 * a[5] - c0 * tr, c1 * a[6], c1 * a[7], c1 * a[8]};
     if (options.principal_values) {
       R.principal_stress_Pa = detail::principal_values(R.stress_Pa);
       R.principal_strain = detail::principal_values(R.strain);
+    } else {
+      R.principal_stress_Pa = {};
+      R.principal_strain = {};
     }
   }
-  return out;
 }
 
 ResponseModel::ResponseModel(const Structure& structure, std::vector<CircularLoad> loads,
@@ -538,7 +648,12 @@ ResponseModel::ResponseModel(ResponseModel&&) noexcept = default;
 ResponseModel& ResponseModel::operator=(ResponseModel&&) noexcept = default;
 
 std::vector<PointResponse> ResponseModel::solve(const Structure& structure) const {
-  return impl_->run(structure);
+  std::vector<PointResponse> out;
+  impl_->run(structure, out);
+  return out;
+}
+void ResponseModel::solve(const Structure& structure, std::vector<PointResponse>& out) const {
+  impl_->run(structure, out);
 }
 const std::vector<CircularLoad>& ResponseModel::loads() const { return impl_->loads; }
 const std::vector<EvaluationPoint>& ResponseModel::points() const { return impl_->points; }
