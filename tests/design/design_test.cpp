@@ -75,6 +75,21 @@ constexpr double kExactBound = 0.0025;
 
 double rel(double a, double b) { return std::fabs(a - b) / std::max(std::fabs(b), 1e-300); }
 
+// Final damage of both asphalt layers, PWC, total and per-layer rut of the fast run within
+// kExactBound of the brute force; prints the figures (`what` names the case).
+void expect_fast_near_exact(const irme::design::DesignResult& fast, const irme::design::DesignResult& exact,
+                            const char* what) {
+  const auto& f = fast.increments.back();
+  const auto& e = exact.increments.back();
+  for (std::size_t a = 0; a < 2; ++a) EXPECT_LT(rel(f.damage[a], e.damage[a]), kExactBound) << a << " " << f.damage[a] << " " << e.damage[a];
+  EXPECT_LT(rel(f.pwc_percent, e.pwc_percent), kExactBound);
+  EXPECT_LT(rel(f.rut_total_m, e.rut_total_m), kExactBound);
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_LT(rel(f.rut_m[i], e.rut_m[i]), kExactBound) << i;
+  std::printf("%s, fast vs exact: damage %.2e %.2e, PWC %.2e, rut %.2e; solves %zu vs %zu\n", what,
+              rel(f.damage[0], e.damage[0]), rel(f.damage[1], e.damage[1]), rel(f.pwc_percent, e.pwc_percent),
+              rel(f.rut_total_m, e.rut_total_m), fast.solves, exact.solves);
+}
+
 TEST(DesignReducesToSimulate, SameDamageHistoryAsAnHvsTest) {
   // HVS: 48 hours of 1000 passes of a 40 kN dual wheel at 20 C, five wander positions over ±50 mm.
   const json hvs = {{"shift_factor", 3},
@@ -126,15 +141,7 @@ TEST(DesignExact, FastMethodWithinHalfAPercentOfBruteForce) {
   const auto exact = irme::design::run_design(p, o);
   ASSERT_TRUE(fast.usable && exact.usable);
   EXPECT_LT(fast.solves * 3, exact.solves);
-  const auto& f = fast.increments.back();
-  const auto& e = exact.increments.back();
-  for (std::size_t a = 0; a < 2; ++a) EXPECT_LT(rel(f.damage[a], e.damage[a]), kExactBound) << a << " " << f.damage[a] << " " << e.damage[a];
-  EXPECT_LT(rel(f.pwc_percent, e.pwc_percent), kExactBound);
-  EXPECT_LT(rel(f.rut_total_m, e.rut_total_m), kExactBound);
-  for (std::size_t i = 0; i < 5; ++i) EXPECT_LT(rel(f.rut_m[i], e.rut_m[i]), kExactBound) << i;
-  std::printf("fast vs exact: damage %.2e %.2e, PWC %.2e, rut %.2e; solves %zu vs %zu\n", rel(f.damage[0], e.damage[0]),
-              rel(f.damage[1], e.damage[1]), rel(f.pwc_percent, e.pwc_percent), rel(f.rut_total_m, e.rut_total_m), fast.solves,
-              exact.solves);
+  expect_fast_near_exact(fast, exact, "synthetic, 1 year");
 }
 
 // The same comparison on the bundled Sacramento example (its climate, traffic and structure),
@@ -150,17 +157,9 @@ TEST(DesignExact, FastMethodWithinHalfAPercentOfBruteForceOnTheExample) {
   const auto exact = irme::design::run_design(p, o);
   ASSERT_TRUE(fast.usable && exact.usable);
   EXPECT_LT(fast.solves * 5, exact.solves);
-  const auto& f = fast.increments.back();
-  const auto& e = exact.increments.back();
-  EXPECT_GT(e.damage[0], 0.01);  // not trivially small
-  EXPECT_GT(e.rut_total_m, kExactBound);
-  for (std::size_t a = 0; a < 2; ++a) EXPECT_LT(rel(f.damage[a], e.damage[a]), kExactBound) << a;
-  EXPECT_LT(rel(f.pwc_percent, e.pwc_percent), kExactBound);
-  EXPECT_LT(rel(f.rut_total_m, e.rut_total_m), kExactBound);
-  for (std::size_t i = 0; i < 5; ++i) EXPECT_LT(rel(f.rut_m[i], e.rut_m[i]), kExactBound) << i;
-  std::printf("example, 2 years, fast vs exact: damage %.2e %.2e, PWC %.2e, rut %.2e; solves %zu vs %zu\n",
-              rel(f.damage[0], e.damage[0]), rel(f.damage[1], e.damage[1]), rel(f.pwc_percent, e.pwc_percent),
-              rel(f.rut_total_m, e.rut_total_m), fast.solves, exact.solves);
+  EXPECT_GT(exact.increments.back().damage[0], 0.01);  // not trivially small
+  EXPECT_GT(exact.increments.back().rut_total_m, 1e-3);  // more than 1 mm
+  expect_fast_near_exact(fast, exact, "example, 2 years");
 }
 
 TEST(DesignIncrements, HalvingTheIncrementChangesTheResultsByLessThanOnePercent) {
