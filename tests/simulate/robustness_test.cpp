@@ -37,6 +37,19 @@ TEST(ProjectRobustness, TemperaturesAtOrBelowAbsoluteZeroNameTheirField) {
   EXPECT_EQ(error_with_temperature(-30.0), "(no exception)");
 }
 
+// 1e300 C was accepted (and gave a silent result); a pavement temperature is -100 C to 100 C.
+TEST(ProjectRobustness, TemperaturesBeyondThePavementRangeNameTheirField) {
+  EXPECT_EQ(error_with_temperature(1e300),
+            "/temperature: the temperature must be between -100 C and 100 C (a pavement temperature), got 1e+300");
+  EXPECT_EQ(error_with_temperature({{"constant_C", -150}}),
+            "/temperature/constant_C: the temperature must be between -100 C and 100 C (a pavement temperature), got -150");
+  EXPECT_EQ(error_with_temperature({{"daily_cycle", {{"mean_C", 90}, {"amplitude_C", 20}}}}),
+            "/temperature/daily_cycle/amplitude_C: the hottest temperature of the cycle, mean_C + |amplitude_C| = 90 + 20, "
+            "must be between -100 C and 100 C (a pavement temperature), got 110");
+  EXPECT_EQ(error_with_temperature({{"daily_cycle", {{"mean_C", 40}, {"amplitude_C", 20}}}}), "(no exception)");
+  EXPECT_EQ(error_with_temperature(100.0), "(no exception)");
+}
+
 TEST(ProjectRobustness, TemperatureTableBelowAbsoluteZeroNamesFileAndLine) {
   const fs::path dir = fs::temp_directory_path() / ("irme_project_robustness_" + std::to_string(::getpid()));
   fs::create_directories(dir);

@@ -5,6 +5,7 @@
 
 #include "irme/climate/climate.hpp"
 #include "irme/core/error.hpp"
+#include "irme/core/ranges.hpp"
 #include "irme/io/csv.hpp"
 
 namespace irme::climate {
@@ -49,7 +50,7 @@ DepthTemperatureTable read_depth_temperature_table(const std::filesystem::path& 
                        "column 'temperature_C': must be above absolute zero (-273.15), got " + t.cell(r, ct));
     // The physical range of pavement temperatures, as for surface temperature files: beyond it a
     // value is a unit or column mistake (1e300 C gave a silent result).
-    if (!(T >= -100.0 && T <= 100.0))
+    if (!kPavementTemperatureRange_C.contains(T))
       throw InputError(t.where(r),
                        "column 'temperature_C': a pavement temperature must be -100 to 100 C, got " + t.cell(r, ct));
     if (!rows[h].emplace(d, T).second) throw InputError(t.where(r), "duplicate hour and depth");

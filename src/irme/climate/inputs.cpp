@@ -9,6 +9,7 @@
 
 #include "irme/climate/climate.hpp"
 #include "irme/core/error.hpp"
+#include "irme/core/ranges.hpp"
 #include "irme/io/csv.hpp"
 #include "irme/io/json_input.hpp"
 
@@ -72,7 +73,7 @@ void above_absolute_zero(const io::CsvTable& t, std::size_t r, std::size_t c, do
 constexpr double kAirMin_C = -100.0, kAirMax_C = 70.0;  // records: -89.2 °C, 56.7 °C
 constexpr double kWindMax_mps = 100.0;
 constexpr double kGhiMax_Wm2 = 2000.0;                      // solar constant 1361 W/m²
-constexpr double kPavementMin_C = -100.0, kPavementMax_C = 100.0;
+constexpr double kPavementMin_C = kPavementTemperatureRange_C.min, kPavementMax_C = kPavementTemperatureRange_C.max;
 
 void within(const io::CsvTable& t, std::size_t r, std::size_t c, double x, double lo, double hi, const char* what,
             const char* unit) {

@@ -22,5 +22,8 @@ inline constexpr ValueRange kFrequencyRange_Hz{1e-6, 1e6, "between 1e-6 Hz and 1
 inline constexpr ValueRange kLoadingTimeRange_s{1e-9, 1e9, "between 1e-9 s and 1e9 s"};
 // Temperature of asphalt (°C).
 inline constexpr ValueRange kTemperatureRange_C{-100.0, 300.0, "between -100 C and 300 C"};
+// Temperature in a pavement in service (°C), wherever one is given (surface and depth tables,
+// HVS constants and daily cycles): beyond it a value is a unit or column mistake.
+inline constexpr ValueRange kPavementTemperatureRange_C{-100.0, 100.0, "between -100 C and 100 C"};
 
 }  // namespace irme

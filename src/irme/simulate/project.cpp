@@ -245,9 +245,13 @@ Traffic parse_traffic(const json& v, const std::string& where, const std::filesy
 }
 
 // Temperatures reach the master curve's viscosity, which is undefined at or below 0 K (the
-// error used to surface as "/layers/0/modulus: ... got nan").
-double above_absolute_zero(double T, const std::string& where, const std::string& what) {
+// error used to surface as "/layers/0/modulus: ... got nan"); beyond the range of pavement
+// temperatures a value is a unit mistake (1e300 C was accepted and gave a silent result).
+double pavement_temperature(double T, const std::string& where, const std::string& what) {
   if (!(T > -273.15)) throw InputError(where, what + " must be above absolute zero (-273.15 C), got " + fmt::format("{}", T));
+  if (!kPavementTemperatureRange_C.contains(T))
+    throw InputError(where, fmt::format("{} must be {} (a pavement temperature), got {}", what,
+                                        kPavementTemperatureRange_C.text, T));
   return T;
 }
 
@@ -257,14 +261,14 @@ TemperatureSpec parse_temperature(const json& v, const std::string& where, const
                                   std::vector<std::filesystem::path>& inputs) {
   TemperatureSpec s;
   if (v.is_number()) {
-    s.constant_C = above_absolute_zero(v.get<double>(), where, "the temperature");
+    s.constant_C = pavement_temperature(v.get<double>(), where, "the temperature");
     return s;
   }
   check_keys(v, {"constant_C", "daily_cycle", "file"}, where);
   if (v.size() != 1) throw InputError(where, "give exactly one of constant_C, daily_cycle or file");
   if (v.contains("constant_C")) {
-    s.constant_C = above_absolute_zero(io::number(v, "constant_C", where), child_pointer(where, "constant_C"),
-                                       "the temperature");
+    s.constant_C = pavement_temperature(io::number(v, "constant_C", where), child_pointer(where, "constant_C"),
+                                        "the temperature");
   } else if (v.contains("daily_cycle")) {
     const std::string w = child_pointer(where, "daily_cycle");
     const auto& d = v["daily_cycle"];
@@ -274,9 +278,12 @@ TemperatureSpec parse_temperature(const json& v, const std::string& where, const
     s.amplitude_C = optional_number(d, "amplitude_C", w).value_or(0.0);
     s.peak_hour = optional_number(d, "peak_hour", w).value_or(15.0);
     if (auto z = optional_quantity(d, "damping_depth", Dimension::length_m, w)) s.damping_depth_m = positive(*z, child_pointer(w, "damping_depth"));
-    above_absolute_zero(s.mean_C - std::fabs(s.amplitude_C), child_pointer(w, "amplitude_C"),
-                        fmt::format("the coldest temperature of the cycle, mean_C - |amplitude_C| = {} - {},",
-                                    s.mean_C, std::fabs(s.amplitude_C)));
+    pavement_temperature(s.mean_C - std::fabs(s.amplitude_C), child_pointer(w, "amplitude_C"),
+                         fmt::format("the coldest temperature of the cycle, mean_C - |amplitude_C| = {} - {},",
+                                     s.mean_C, std::fabs(s.amplitude_C)));
+    pavement_temperature(s.mean_C + std::fabs(s.amplitude_C), child_pointer(w, "amplitude_C"),
+                         fmt::format("the hottest temperature of the cycle, mean_C + |amplitude_C| = {} + {},",
+                                     s.mean_C, std::fabs(s.amplitude_C)));
   } else {
     const std::string fw = child_pointer(where, "file");
     s.kind = TemperatureSpec::Kind::table;
