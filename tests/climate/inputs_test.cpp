@@ -156,6 +156,10 @@ TEST(ClimateInputs, ValuesOutsideThePhysicalRangesAreRefusedNamingFileLine) {
               read_climate(json::parse(R"j({"weather": "w.csv", "deep_temperature_C": 1e300})j"), dir, "/climate");
             }),
             "/climate/deep_temperature_C: must be -100 to 70 C (a ground temperature), got 1e+300");
+  EXPECT_EQ(message_of([&] { read_climate(json::parse(R"j({"weather": "w.csv", "deep_depth": 1e300})j"), dir, "/climate"); }),
+            "/climate/deep_depth: must be at most 100 m, got 1e+300");
+  EXPECT_EQ(message_of([&] { read_climate(json::parse(R"j({"weather": "w.csv", "deep_depth": "100 m"})j"), dir, "/climate"); }),
+            "(no exception)");
   std::string surface = "hour,temperature_C\n";
   for (int h = 0; h < 8760; ++h) surface += std::to_string(h) + (h == 4 ? ",1e300\n" : ",20\n");
   std::ofstream(dir / "s.csv") << surface;

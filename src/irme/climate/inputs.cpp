@@ -72,6 +72,7 @@ void above_absolute_zero(const io::CsvTable& t, std::size_t r, std::size_t c, do
 // values outside are unit or column mistakes (Fahrenheit, kJ/m² per hour), not weather.
 constexpr double kAirMin_C = -100.0, kAirMax_C = 70.0;  // records: -89.2 °C, 56.7 °C
 constexpr double kWindMax_mps = 100.0;
+constexpr double kMaxDeepDepth_m = 100.0;
 constexpr double kGhiMax_Wm2 = 2000.0;                      // solar constant 1361 W/m²
 constexpr double kPavementMin_C = kPavementTemperatureRange_C.min, kPavementMax_C = kPavementTemperatureRange_C.max;
 
@@ -327,8 +328,14 @@ ClimateSpec read_climate(const json& v, const std::filesystem::path& dir, const 
   };
   fraction("absorptivity", s.absorptivity);
   fraction("emissivity", s.emissivity);
-  if (auto d = io::optional_quantity(v, "deep_depth", Dimension::length_m, where))
+  if (auto d = io::optional_quantity(v, "deep_depth", Dimension::length_m, where)) {
     s.deep_depth_m = positive(*d, child_pointer(where, "deep_depth"), v["deep_depth"]);
+    // The annual wave is damped to e^-10 within about 25 m of soil; a deeper boundary only adds
+    // mesh (1e300 m took 10 s for nothing) and is a unit mistake.
+    if (!(s.deep_depth_m <= kMaxDeepDepth_m))
+      throw InputError(child_pointer(where, "deep_depth"),
+                       fmt::format("must be at most {} m, got {}", kMaxDeepDepth_m, v["deep_depth"].dump()));
+  }
   if (auto t = io::optional_number(v, "deep_temperature_C", where)) {
     if (!(*t > -273.15))
       throw InputError(child_pointer(where, "deep_temperature_C"),
