@@ -74,7 +74,6 @@ constexpr double kAirMin_C = -100.0, kAirMax_C = 70.0;  // records: -89.2 °C, 5
 constexpr double kWindMax_mps = 100.0;
 constexpr double kMaxDeepDepth_m = 100.0;
 constexpr double kGhiMax_Wm2 = 2000.0;                      // solar constant 1361 W/m²
-constexpr double kPavementMin_C = kPavementTemperatureRange_C.min, kPavementMax_C = kPavementTemperatureRange_C.max;
 
 void within(const io::CsvTable& t, std::size_t r, std::size_t c, double x, double lo, double hi, const char* what,
             const char* unit) {
@@ -254,7 +253,7 @@ std::vector<double> read_surface_file(const std::filesystem::path& path) {
                                                out.size(), t.cell(r, ch)));
     const double T = t.number(r, ct);
     above_absolute_zero(t, r, ct, T);
-    within(t, r, ct, T, kPavementMin_C, kPavementMax_C, "a pavement surface temperature", "C");
+    within(t, r, ct, T, kPavementTemperatureRange_C.min, kPavementTemperatureRange_C.max, "a pavement surface temperature", "C");
     out.push_back(T);
   }
   if (out.empty() || out.size() % kHoursPerYear != 0)
