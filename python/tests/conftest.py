@@ -37,6 +37,13 @@ def lea_cases():
     return json.loads((DATA / "lea" / "cases.json").read_text())["cases"]
 
 
+def cli_outputs(cli, tmp_path_factory, command, project, sets):
+    """Runs `irme <command> PROJECT -o DIR -q --set ...` into a fresh directory; returns DIR."""
+    out = tmp_path_factory.mktemp(command)
+    cli(command, project, "-o", out, "-q", *[a for s in sets for a in ("--set", s)])
+    return out
+
+
 def cli_error(process):
     """The message of the CLI's 'error: ...' line."""
     assert process.returncode == 2, process.stderr

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import irme
-from conftest import REPO, cli_error
+from conftest import REPO, cli_error, cli_outputs
 
 PROJECT = REPO / "examples" / "design-sacramento" / "project.json"
 SHORT = ["/time/design_life_years=1"]
@@ -16,9 +16,7 @@ SHORT = ["/time/design_life_years=1"]
 
 @pytest.fixture(scope="module")
 def cli_run(cli, tmp_path_factory):
-    out = tmp_path_factory.mktemp("design")
-    cli("design", PROJECT, "-o", out, "-q", *sum((["--set", s] for s in SHORT), []))
-    return out
+    return cli_outputs(cli, tmp_path_factory, "design", PROJECT, SHORT)
 
 
 def test_design_equals_the_cli(cli_run):

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import irme
-from conftest import HVS, cli_error
+from conftest import HVS, cli_error, cli_outputs
 
 PROJECT = HVS / "project.json"
 MEASURED = HVS / "measured-synthetic.csv"
@@ -22,9 +22,7 @@ def read_csv(text):
 
 @pytest.fixture(scope="module")
 def cli_run(cli, tmp_path_factory):
-    out = tmp_path_factory.mktemp("sim")
-    cli("simulate", PROJECT, "-o", out, "-q", *sum((["--set", s] for s in SHORT), []))
-    return out
+    return cli_outputs(cli, tmp_path_factory, "simulate", PROJECT, SHORT)
 
 
 def test_simulate_equals_the_cli(cli_run):
