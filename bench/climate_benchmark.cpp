@@ -15,20 +15,24 @@ using namespace irme::climate;
 const std::filesystem::path kExample =
     std::filesystem::path(IRME_SOURCE_DIR) / "examples/climate-sacramento/project.json";
 
+// 30 reported years; Arg(1): converged repeated years copied (the default), Arg(0): every hour
+// stepped (the baseline of the ratio).
 void BM_Temperatures30Years(benchmark::State& state) {
   const auto doc = irme::io::read_json_file(kExample);
   const auto layers = read_thermal_layers(doc["layers"], "/layers");
   const auto spec = read_climate(doc["climate"], kExample.parent_path(), "/climate");
   const auto depths = default_depths(layers, {0, 1}, spec.deep_depth_m);
-  std::size_t hours = 0;
+  SolverOptions options;
+  if (state.range(0) == 0) options.periodic_tolerance_C = -1.0;
+  std::size_t stepped = 0;
   for (auto _ : state) {
-    const auto h = compute_temperatures(layers, spec, 30, depths);
+    const auto h = compute_temperatures(layers, spec, 30, depths, options);
     benchmark::DoNotOptimize(h.profile(h.hours() - 1));
-    hours = h.hours();
+    stepped = h.stepped_hours();
   }
   state.counters["depths"] = double(depths.size());
-  state.counters["hours_incl_spin_up"] = double(hours + kHoursPerYear);
+  state.counters["stepped_hours_incl_spin_up"] = double(stepped + std::size_t(spec.spin_up_years) * kHoursPerYear);
 }
-BENCHMARK(BM_Temperatures30Years)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Temperatures30Years)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace

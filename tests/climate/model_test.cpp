@@ -304,3 +304,40 @@ TEST(ClimateModel, KeptHoursAreTheFullRunsValues) {
 }
 
 }  // namespace
+
+namespace {
+
+// The weather year repeats, so once two successive years start from the same state (to
+// periodic_tolerance_C) the later years are copies: the result equals stepping every hour to
+// 1e-9 C over 12 years of the seed section in Sacramento, and only the first few years are stepped.
+TEST(ClimateModel, ConvergedPeriodicYearsAreCopiedNotStepped) {
+  ClimateSpec spec;
+  spec.weather = read_weather(kSacramento);
+  spec.deep_depth_m = 4.0;
+  spec.spin_up_years = 0;  // from the uniform deep temperature: a transient that takes years to decay
+  const std::vector<ThermalLayer> layers{
+      {"top", 0.063, default_thermal(LayerMaterial::asphalt), LayerMaterial::asphalt},
+      {"bottom", 0.084, default_thermal(LayerMaterial::asphalt), LayerMaterial::asphalt},
+      {"AB", 0.274, default_thermal(LayerMaterial::unbound), LayerMaterial::unbound},
+      {"SG", 1.0, default_thermal(LayerMaterial::unbound), LayerMaterial::unbound}};
+  const std::vector<double> depths{0.0, 0.021, 0.091, 0.147, 0.5, 2.0};
+  SolverOptions every_hour;
+  every_hour.periodic_tolerance_C = -1.0;
+  const auto stepped = compute_temperatures(layers, spec, 12, depths, every_hour);
+  const auto copied = compute_temperatures(layers, spec, 12, depths);
+  EXPECT_EQ(stepped.stepped_hours(), stepped.hours());
+  EXPECT_LE(copied.stepped_hours(), 8u * kHoursPerYear);
+  EXPECT_EQ(copied.stepped_hours() % kHoursPerYear, 0u);
+  double worst = 0.0, year_change = 0.0;
+  for (std::size_t t = 0; t < stepped.hours(); ++t)
+    for (std::size_t d = 0; d < depths.size(); ++d) {
+      worst = std::max(worst, std::fabs(stepped.at(t, d) - copied.at(t, d)));
+      if (t >= kHoursPerYear) year_change = std::max(year_change, std::fabs(stepped.at(t, d) - stepped.at(t - kHoursPerYear, d)));
+    }
+  std::printf("stepped %zu of %zu hours; worst difference %.3g C; largest change between successive years %.3g C\n",
+              copied.stepped_hours(), copied.hours(), worst, year_change);
+  EXPECT_LE(worst, 1e-9);
+  EXPECT_GT(year_change, 0.1);  // the first years do differ (the transient): copying them would fail
+}
+
+}  // namespace

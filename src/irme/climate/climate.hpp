@@ -196,6 +196,10 @@ class TemperatureHistory {
   const double* profile(std::size_t hour) const { return values_.data() + row(hour) * depths_.size(); }
   CalendarHour calendar(std::size_t hour) const;
   bool kept(std::size_t hour) const { return hour < hours_ && (row_.empty() || row_[hour] != kNotKept); }
+  // Hours the conduction model stepped after the spin-up (the others repeat a converged periodic
+  // cycle, SolverOptions::periodic_tolerance_C); hours() for tables and when every hour was stepped.
+  std::size_t stepped_hours() const { return stepped_hours_ ? stepped_hours_ : hours_; }
+  void set_stepped_hours(std::size_t n) { stepped_hours_ = n; }
 
  private:
   static constexpr std::uint32_t kNotKept = 0xffffffffu;
@@ -210,6 +214,7 @@ class TemperatureHistory {
   std::vector<std::uint32_t> row_;      // hour -> row of values_ (empty: every hour kept, row = hour)
   std::vector<double> values_;          // hour-major
   std::vector<CalendarHour> calendar_;  // one year (8 760), repeated
+  std::size_t stepped_hours_ = 0;       // 0: every hour
 };
 
 // Numerical settings (docs/climate.md "Numerics"). The defaults are converged: doubling both
@@ -217,6 +222,10 @@ class TemperatureHistory {
 struct SolverOptions {
   int mesh_refinement = 1;  // each cell of the default graded mesh split into this many
   int step_refinement = 1;  // each sub-step of the default within-hour pattern split into this many
+  // The forcing repeats (one weather year, or the surface series): once the states at the start
+  // of two successive cycles differ by at most this much at every node (°C), the later cycles are
+  // copies of the last one instead of being stepped. Negative: every hour is stepped.
+  double periodic_tolerance_C = 1e-10;
 };
 
 // The depths reported by default: the surface, one third of each asphalt-like layer listed in

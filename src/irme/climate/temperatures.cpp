@@ -152,6 +152,7 @@ TemperatureHistory compute_temperatures(const std::vector<ThermalLayer>& layers,
   for (double z : depths) kept.push_back(model.mesh().node_at(z));
   const double T_deep = spec.deep_temperature();
   ConductionState T = model.uniform(T_deep);
+  std::vector<SurfaceForcing> forcings;
   const std::size_t n = model.unknowns();
   // Rows of V for the kept nodes below the surface (the surface is the state's own value).
   std::vector<std::size_t> interior;
@@ -170,24 +171,50 @@ TemperatureHistory compute_temperatures(const std::vector<ThermalLayer>& layers,
     for (std::size_t r = 0; r < interior.size(); ++r) out[interior[r]] = sel(static_cast<Eigen::Index>(r));
   };
   const std::size_t spin = static_cast<std::size_t>(spec.spin_up_years) * kHoursPerYear;
-  if (spec.source == ClimateSpec::Source::weather) {
-    std::vector<SurfaceForcing> forcing;
-    forcing.reserve(kHoursPerYear);
-    for (const auto& w : spec.weather.hours) forcing.push_back(surface_forcing(w, spec.absorptivity, spec.emissivity));
-    for (std::size_t s = 0; s < spin; ++s) model.step_hour(T, forcing[s % kHoursPerYear], T_deep);
-    for (std::size_t h = 0; h < hours; ++h) {
-      model.step_hour(T, forcing[h % kHoursPerYear], T_deep);
-      store(h);
-    }
-  } else {
-    const auto& ts = spec.surface_C;
-    for (std::size_t s = 0; s < spin; ++s) model.step_hour_fixed_surface(T, ts[s % ts.size()], T_deep);
-    for (std::size_t h = 0; h < hours; ++h) {
-      model.step_hour_fixed_surface(T, ts[h % ts.size()], T_deep);
-      store(h);
-    }
+  // The forcing repeats with a period of P hours (the weather year, or the surface series). The
+  // model is a contraction (every mode decays), so the state at the start of successive cycles
+  // converges to the periodic solution; once two cycles start from states that differ by no more
+  // than options.periodic_tolerance_C at any node, the remaining cycles repeat the last one and
+  // are copied from it instead of being stepped (docs/climate.md "Numerics").
+  const bool weather = spec.source == ClimateSpec::Source::weather;
+  const std::size_t P = weather ? static_cast<std::size_t>(kHoursPerYear) : spec.surface_C.size();
+  const auto step = [&](std::size_t h) {
+    if (weather) model.step_hour(T, forcings[h % P], T_deep);
+    else model.step_hour_fixed_surface(T, spec.surface_C[h % P], T_deep);
+  };
+  if (weather) {
+    forcings.reserve(kHoursPerYear);
+    for (const auto& w : spec.weather.hours) forcings.push_back(surface_forcing(w, spec.absorptivity, spec.emissivity));
   }
-  return result(std::move(values));
+  for (std::size_t s = 0; s < spin; ++s) step(s);
+  const bool reuse = options.periodic_tolerance_C >= 0.0 && hours > P;
+  std::vector<ConductionState> cycle;  // the states at the end of each hour of the current cycle
+  if (reuse) cycle.resize(P);
+  ConductionState cycle_start = T;
+  std::size_t stepped = hours;
+  for (std::size_t h = 0; h < hours; ++h) {
+    step(h);
+    store(h);
+    if (!reuse) continue;
+    const std::size_t c = h % P;
+    cycle[c] = T;
+    if (c + 1 < P) continue;
+    const double change = std::max((model.node_temperatures(T) - model.node_temperatures(cycle_start)).cwiseAbs().maxCoeff(),
+                                   std::fabs(T.surface_C - cycle_start.surface_C));
+    if (change <= options.periodic_tolerance_C) {
+      for (std::size_t k = h + 1; k < hours; ++k) {
+        if (!wanted(k)) continue;
+        T = cycle[k % P];
+        store(k);
+      }
+      stepped = h + 1;
+      break;
+    }
+    cycle_start = T;
+  }
+  auto history = result(std::move(values));
+  history.set_stepped_hours(stepped);
+  return history;
 }
 
 }  // namespace irme::climate
