@@ -119,7 +119,8 @@ TEST(DesignReducesToSimulate, SameDamageHistoryAsAnHvsTest) {
                   {"time", {{"start_date", "2027-01-01"}, {"design_life_years", 48.0 / 365.0}, {"increment_days", 1},
                             {"periods", {{{"start_hour", 0}, {"hours", 24}}}}}},
                   {"distress", {{"aging", "none"}}},
-                  {"numerics", {{"interface_esal", "start"}}}};  // simulate's rule, hour by hour
+                  // simulate's rule (hour by hour) and quadrature (12 kernel nodes per panel)
+                  {"numerics", {{"interface_esal", "start"}, {"kernel_order", 12}}}};
   DesignProject dp = irme::design::parse_design_project(d, ".");
   for (const auto& w : project.traffic.wander) dp.wander_override.push_back({w.offset_m, w.share});
   const auto r = irme::design::run_design(dp);
@@ -160,6 +161,29 @@ TEST(DesignExact, FastMethodWithinHalfAPercentOfBruteForceOnTheExample) {
   EXPECT_GT(exact.increments.back().damage[0], 0.01);  // not trivially small
   EXPECT_GT(exact.increments.back().rut_total_m, 1e-3);  // more than 1 mm
   expect_fast_near_exact(fast, exact, "example, 2 years");
+}
+
+// The design's solves use 8 kernel nodes per wavenumber panel (response::SolverOptions::
+// kernel_order); the response engine's default 12 gives the same final damage, PWC and rut to
+// 1e-5 relative on the example's first 2 years (the fast-vs-exact bound above is 250 times wider).
+TEST(DesignNumerics, EightKernelNodesPerPanelAgreeWithTwelveOnTheExample) {
+  DesignProject p = irme::design::read_design_project(std::filesystem::path(IRME_SOURCE_DIR) / "examples/design-sacramento/project.json");
+  p.time.design_life_years = 2.0;
+  ASSERT_EQ(p.numerics.kernel_order, 8);
+  irme::design::DesignRunOptions o;
+  o.temperatures = irme::design::precompute_temperatures(p);
+  const auto coarse = irme::design::run_design(p, o);
+  p.numerics.kernel_order = 12;
+  const auto full = irme::design::run_design(p, o);
+  ASSERT_TRUE(coarse.usable && full.usable);
+  const auto& c = coarse.increments.back();
+  const auto& f = full.increments.back();
+  std::printf("kernel order 8 vs 12: damage %.2e %.2e, PWC %.2e, rut %.2e\n", rel(c.damage[0], f.damage[0]),
+              rel(c.damage[1], f.damage[1]), rel(c.pwc_percent, f.pwc_percent), rel(c.rut_total_m, f.rut_total_m));
+  for (std::size_t a = 0; a < 2; ++a) EXPECT_LT(rel(c.damage[a], f.damage[a]), 1e-5) << a;
+  EXPECT_LT(rel(c.pwc_percent, f.pwc_percent), 1e-5);
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_LT(rel(c.rut_m[i], f.rut_m[i]), 1e-5) << i;
+  EXPECT_NE(c.damage[0], f.damage[0]);  // two different quadratures were run
 }
 
 TEST(DesignIncrements, HalvingTheIncrementChangesTheResultsByLessThanOnePercent) {

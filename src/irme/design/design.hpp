@@ -93,6 +93,7 @@ struct Limits {
 struct Numerics {
   bool exact = false;       // brute force: one solve per distinct tyre load × period
   int reference_loads = 5;  // solves per period in the fast method (tyre loads, log-spaced)
+  int kernel_order = 8;     // response::SolverOptions::kernel_order of the design's solves (8 or 12)
   // Cumulative ESAL at which a period's interface stiffnesses (slip tables) are taken: the middle
   // of the period (start + half the period's ESAL, known in advance: the midpoint rule) or its
   // start ("interface_esal": "start", what `simulate` does hour by hour).

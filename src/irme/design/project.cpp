@@ -122,7 +122,7 @@ Time parse_time(const json& v, const std::string& where) {
 }
 
 Numerics parse_numerics(const json& v, const std::string& where) {
-  check_keys(v, {"exact", "reference_loads", "interface_esal", "slipped_below", "full_bond", "full_slip", "max_damage", "strain_floor_microstrain"},
+  check_keys(v, {"exact", "reference_loads", "kernel_order", "interface_esal", "slipped_below", "full_bond", "full_slip", "max_damage", "strain_floor_microstrain"},
              where);
   Numerics n;
   if (auto e = v.find("exact"); e != v.end()) {
@@ -130,6 +130,9 @@ Numerics parse_numerics(const json& v, const std::string& where) {
     n.exact = e->get<bool>();
   }
   n.reference_loads = integer_field(v, "reference_loads", where, 5, 2, 12);
+  n.kernel_order = integer_field(v, "kernel_order", where, 8, 8, 12);
+  if (n.kernel_order != 8 && n.kernel_order != 12)
+    throw InputError(child_pointer(where, "kernel_order"), fmt::format("expected 8 or 12, got {}", n.kernel_order));
   if (v.contains("interface_esal")) {
     const std::string s = io::string_field(v, "interface_esal", where);
     if (s == "start") n.interface_esal_at_middle = false;

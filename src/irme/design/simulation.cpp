@@ -451,7 +451,8 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
           const auto st = structure_of(E, k);
           if (responders.size() <= r) {
             try {
-              responders.push_back(std::make_unique<engine::GroupResponder>(st, stations, geometry, offsets, refs[r], tr.geometry.tyre_pressure_Pa));
+              responders.push_back(std::make_unique<engine::GroupResponder>(st, stations, geometry, offsets, refs[r], tr.geometry.tyre_pressure_Pa,
+                                                                             p.numerics.kernel_order));
             } catch (const InputError& e) {
               throw InputError(e.where(), std::string("in the strain model of the design run, computed from the project: ") + e.message());
             }

@@ -20,8 +20,9 @@ double largest_eigenvalue(const response::SymmetricTensor& t) {
 }
 
 response::ResponseModel make_model(const response::Structure& layout, double F, double p,
-                                   const std::vector<response::EvaluationPoint>& pts) {
+                                   const std::vector<response::EvaluationPoint>& pts, int kernel_order) {
   response::SolverOptions o;
+  o.kernel_order = kernel_order;
   o.principal_values = false;  // the groups' superposed tensors are solved below
   o.displacements = false;     // strains only
   return response::ResponseModel(layout, {response::CircularLoad::from_force_pressure(0.0, 0.0, F, p)}, pts, o);
@@ -73,14 +74,15 @@ Plan make_plan(const std::vector<StrainStation>& stations, const std::vector<Gro
 }  // namespace
 
 GroupResponder::GroupResponder(const response::Structure& layout, std::vector<StrainStation> stations,
-                               std::vector<GroupGeometry> groups, std::vector<double> offsets, double F, double p)
+                               std::vector<GroupGeometry> groups, std::vector<double> offsets, double F, double p,
+                               int kernel_order)
     : stations_(std::move(stations)),
       groups_(std::move(groups)),
       offsets_(std::move(offsets)),
       tyre_load_N_(F),
       model_([&] {
         const Plan plan = make_plan(stations_, groups_, offsets_);
-        return make_model(layout, F, p, plan.points);
+        return make_model(layout, F, p, plan.points, kernel_order);
       }()) {
   Plan plan = make_plan(stations_, groups_, offsets_);
   group_offset_ = std::move(plan.group_offset);

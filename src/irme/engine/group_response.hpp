@@ -37,10 +37,10 @@ struct GroupGeometry {
 
 class GroupResponder {
  public:
-  // `layout` fixes the thicknesses (and the initial wavenumber grid). Throws InputError as the
-  // response engine does.
+  // `layout` fixes the thicknesses (and the initial wavenumber grid); `kernel_order` is
+  // response::SolverOptions::kernel_order (12 or 8). Throws InputError as the response engine does.
   GroupResponder(const response::Structure& layout, std::vector<StrainStation> stations, std::vector<GroupGeometry> groups,
-                 std::vector<double> lateral_offsets_m, double tyre_load_N, double tyre_pressure_Pa);
+                 std::vector<double> lateral_offsets_m, double tyre_load_N, double tyre_pressure_Pa, int kernel_order = 12);
 
   // Solves `s` and fills out[index(station, group, wander, application)] in microstrain. Not
   // thread-safe for concurrent calls on one object (scratch buffers); use one object per thread.

@@ -37,8 +37,8 @@ struct GaussRule {
 };
 
 const GaussRule& rule(int n) {
-  static const GaussRule k(kKernelOrder), f(kFineOrder);
-  return n == kKernelOrder ? k : f;
+  static const GaussRule k(kKernelOrder), c(kCoarseKernelOrder), f(kFineOrder);
+  return n == kKernelOrder ? k : n == kCoarseKernelOrder ? c : f;
 }
 
 // Θ: radians of the fastest oscillation across one fine piece (kFineOrder nodes).
@@ -59,27 +59,30 @@ inline double bessel_j2(double x, double j0x, double j1x) {
   return 2.0 * j1x / x - j0x;
 }
 
-// T[k][c] = (2k+1)/2 · w_c · P_k(t_c): Legendre coefficients from values at the kernel nodes.
-const std::array<std::array<double, kKernelOrder>, kKernelOrder>& legendre_transform() {
-  static const auto T = [] {
-    std::array<std::array<double, kKernelOrder>, kKernelOrder> t{};
-    const auto& x = gauss_nodes(kKernelOrder);
-    const auto& w = gauss_weights(kKernelOrder);
-    for (int c = 0; c < kKernelOrder; ++c) {
-      double p0 = 1.0, p1 = x[c];
-      for (int k = 0; k < kKernelOrder; ++k) {
-        const double pk = k == 0 ? p0 : p1;
-        t[k][c] = 0.5 * (2.0 * k + 1.0) * w[c] * pk;
-        if (k >= 1) {
-          const double p2 = ((2.0 * k + 1.0) * x[c] * p1 - k * p0) / (k + 1.0);
-          p0 = p1;
-          p1 = p2;
-        }
+// T[k][c] = (2k+1)/2 · w_c · P_k(t_c): Legendre coefficients from values at the n kernel nodes
+// (n = kKernelOrder or kCoarseKernelOrder; entries beyond n are zero).
+using LegendreTable = std::array<std::array<double, kKernelOrder>, kKernelOrder>;
+LegendreTable make_legendre_transform(int n) {
+  LegendreTable t{};
+  const auto& x = gauss_nodes(n);
+  const auto& w = gauss_weights(n);
+  for (int c = 0; c < n; ++c) {
+    double p0 = 1.0, p1 = x[c];
+    for (int k = 0; k < n; ++k) {
+      const double pk = k == 0 ? p0 : p1;
+      t[k][c] = 0.5 * (2.0 * k + 1.0) * w[c] * pk;
+      if (k >= 1) {
+        const double p2 = ((2.0 * k + 1.0) * x[c] * p1 - k * p0) / (k + 1.0);
+        p0 = p1;
+        p1 = p2;
       }
     }
-    return t;
-  }();
-  return T;
+  }
+  return t;
+}
+const LegendreTable& legendre_transform(int n) {
+  static const LegendreTable full = make_legendre_transform(kKernelOrder), coarse = make_legendre_transform(kCoarseKernelOrder);
+  return n == kKernelOrder ? full : coarse;
 }
 
 }  // namespace
@@ -113,12 +116,12 @@ KernelGrid make_kernel_grid(double reference_depth_m) {
   return k;
 }
 
-std::vector<double> kernel_nodes(const std::vector<Panel>& panels) {
-  const auto& gx = gauss_nodes(kKernelOrder);
+std::vector<double> kernel_nodes(const std::vector<Panel>& panels, int order) {
+  const auto& gx = gauss_nodes(order);
   std::vector<double> m;
-  m.reserve(panels.size() * kKernelOrder);
+  m.reserve(panels.size() * static_cast<std::size_t>(order));
   for (const Panel& P : panels) {
-    for (int c = 0; c < kKernelOrder; ++c) m.push_back(0.5 * (P.lo + P.hi) + 0.5 * (P.hi - P.lo) * gx[c]);
+    for (int c = 0; c < order; ++c) m.push_back(0.5 * (P.lo + P.hi) + 0.5 * (P.hi - P.lo) * gx[c]);
   }
   return m;
 }
@@ -133,19 +136,19 @@ double radial_weight_nodes(const std::vector<Panel>& panels, const std::vector<c
 }
 
 RadialWeights radial_weights(const std::vector<Panel>& panels, const std::vector<char>& use, double a,
-                             double r) {
-  constexpr int n = kKernelOrder;
+                             double r, int order) {
+  const int n = order;
   RadialWeights W;
-  for (auto* v : {&W.w0m, &W.w1m, &W.w0, &W.w1, &W.w2}) v->assign(panels.size() * n, 0.0);
+  for (auto* v : {&W.w0m, &W.w1m, &W.w0, &W.w1, &W.w2}) v->assign(panels.size() * static_cast<std::size_t>(n), 0.0);
   const auto& fx = gauss_nodes(kFineOrder);
   const auto& fw = gauss_weights(kFineOrder);
-  const auto& T = legendre_transform();
+  const auto& T = legendre_transform(n);
   for (std::size_t p = 0; p < panels.size(); ++p) {
     if (!use[p]) continue;
     const double lo = panels[p].lo, hi = panels[p].hi;
     const int pieces = std::max(1, static_cast<int>(std::ceil((hi - lo) * (r + a) / kTheta)));
     const double width = (hi - lo) / pieces;
-    std::array<double, n> M0m{}, M1m{}, M0{}, M1{}, M2{};
+    std::array<double, kKernelOrder> M0m{}, M1m{}, M0{}, M1{}, M2{};
     constexpr int nf = kFineOrder;
     for (int s = 0; s < pieces; ++s) {
       const double half = 0.5 * width, mid = lo + (s + 0.5) * width;
@@ -206,7 +209,7 @@ RadialWeights radial_weights(const std::vector<Panel>& panels, const std::vector
         s1 += T[kk][c] * M1[kk];
         s2 += T[kk][c] * M2[kk];
       }
-      const std::size_t j = p * n + c;
+      const std::size_t j = p * static_cast<std::size_t>(n) + static_cast<std::size_t>(c);
       W.w0m[j] = s0m;
       W.w1m[j] = s1m;
       W.w0[j] = s0;

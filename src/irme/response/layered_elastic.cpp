@@ -54,7 +54,7 @@ inline double dot(const double* a, const double* b, std::size_t n) {
 // vectors (GCC/Clang vector extensions; lane k is accumulator k), so that the seven streams do
 // not spill registers; on x86-64 an AVX2 clone is chosen at run time where the CPU has it (no
 // FMA: every lane rounds as the scalar code, so the result does not depend on the CPU).
-// n is a multiple of 4 (kKernelOrder nodes per panel).
+// n is a multiple of 4 (kKernelOrder or kCoarseKernelOrder nodes per panel).
 typedef double v4d __attribute__((vector_size(32)));
 #if defined(__x86_64__) && defined(__GNUC__) && defined(__ELF__)
 #define IRME_DOT_CLONES __attribute__((target_clones("avx2", "default")))
@@ -63,7 +63,7 @@ typedef double v4d __attribute__((vector_size(32)));
 #endif
 IRME_DOT_CLONES void dot_stress(const double* vS, const double* vT, const double* vSig, const double* vD, const double* w0,
                                 const double* w1, const double* w2, std::size_t n, double out[4]) {
-  static_assert(detail::kKernelOrder % 4 == 0);
+  static_assert(detail::kKernelOrder % 4 == 0 && detail::kCoarseKernelOrder % 4 == 0);
   v4d a = {0, 0, 0, 0}, b = a, c = a, d = a;
   for (std::size_t i = 0; i + 4 <= n; i += 4) {
     v4d w, x, y, sT, wT, sD, wD;
@@ -140,11 +140,11 @@ struct Station {
   std::size_t n_geo = 0;
   bool integrates = false;
   bool vertical_only = true;  // every point evaluated here is vertical-only: T and g' unused
-  // Node ranges [f_node, f_node + kKernelOrder) and [g_node, g_node + g_nodes) in the model's
-  // node layout.
-  std::size_t f_node = 0, g_node = 0, g_nodes = 0;
+  // Node ranges [f_node, f_node + f_nodes) and [g_node, g_node + g_nodes) in the model's node
+  // layout (f_nodes: the kernel order).
+  std::size_t f_node = 0, f_nodes = 0, g_node = 0, g_nodes = 0;
   bool needs(std::size_t j) const {
-    return integrates && ((j >= f_node && j < f_node + detail::kKernelOrder) || (j >= g_node && j < g_node + g_nodes));
+    return integrates && ((j >= f_node && j < f_node + f_nodes) || (j >= g_node && j < g_node + g_nodes));
   }
 };
 
@@ -206,6 +206,8 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
   n_layers = s.layers.size();
   thickness.clear();
   for (std::size_t i = 0; i + 1 < n_layers; ++i) thickness.push_back(s.layers[i].thickness_m);
+  if (o.kernel_order != detail::kKernelOrder && o.kernel_order != detail::kCoarseKernelOrder)
+    throw InputError("kernel_order", fmt::format("must be {} or {}, got {}", detail::kKernelOrder, detail::kCoarseKernelOrder, o.kernel_order));
   const double tol = std::clamp(o.relative_tolerance, 1e-14, 1e-2);
   cutoff_C = std::log(1.0 / tol) + 8.0;
 
@@ -363,11 +365,12 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
   for (int j : first_exponents) panels.push_back(grid.first_panel(j));
   const std::size_t n_first = panels.size();
   for (int e = e_min; e < e_end; ++e) panels.push_back(grid.geometric_panel(e));
-  constexpr std::size_t K = detail::kKernelOrder;
+  const std::size_t K = static_cast<std::size_t>(o.kernel_order);
   for (Station& st : stations) {
     if (!st.integrates) continue;
     const auto f = std::find(first_exponents.begin(), first_exponents.end(), st.first_j);
     st.f_node = static_cast<std::size_t>(f - first_exponents.begin()) * K;
+    st.f_nodes = K;
     st.g_node = (n_first + static_cast<std::size_t>(st.first_j - e_min)) * K;
     st.g_nodes = st.n_geo * K;
   }
@@ -417,10 +420,10 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
   }
   radial.resize(radial_of.size());
   for (const auto& [key, idx] : radial_of) {
-    radial[idx] = detail::radial_weights(panels, radial_use[idx], key.first, key.second);
+    radial[idx] = detail::radial_weights(panels, radial_use[idx], key.first, key.second, o.kernel_order);
   }
 
-  km = detail::kernel_nodes(panels);
+  km = detail::kernel_nodes(panels, o.kernel_order);
   const std::size_t N = km.size(), nf = thickness.size();
   exp_mh.resize(N * nf);
   for (std::size_t j = 0; j < N; ++j) {
@@ -491,7 +494,7 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
     // Only the values some pair integrates are stored (U, V: displacements; T, g': not for
     // vertical-only stations).
     const bool store_uv = options.displacements, store_tg = !st.vertical_only;
-    const std::size_t seg_first[2] = {st.f_node, st.g_node}, seg_count[2] = {std::size_t(detail::kKernelOrder), st.g_nodes};
+    const std::size_t seg_first[2] = {st.f_node, st.g_node}, seg_count[2] = {st.f_nodes, st.g_nodes};
     for (int seg = 0; seg < 2; ++seg) {
       for (std::size_t j = seg_first[seg]; j < seg_first[seg] + seg_count[seg]; ++j) {
         const double m = km[j];
@@ -537,7 +540,7 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
     const auto integral = [&](std::size_t q, const std::vector<double>& w) {
       if (!pst.integrates) return 0.0;
       const double* vq = v + q * N;
-      return dot(vq + pst.f_node, w.data() + pst.f_node, detail::kKernelOrder) +
+      return dot(vq + pst.f_node, w.data() + pst.f_node, pst.f_nodes) +
              dot(vq + pst.g_node, w.data() + pst.g_node, pst.g_nodes);
     };
     const double iU = displacements ? integral(0, W.w0m) : 0.0;
@@ -546,13 +549,13 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
     const bool vertical = points[pr.point].vertical_only;
     if (pst.integrates && vertical) {
       double f[2], g[2];
-      dot_vertical(v + 2 * N + pst.f_node, v + 4 * N + pst.f_node, W.w0.data() + pst.f_node, detail::kKernelOrder, f);
+      dot_vertical(v + 2 * N + pst.f_node, v + 4 * N + pst.f_node, W.w0.data() + pst.f_node, pst.f_nodes, f);
       dot_vertical(v + 2 * N + pst.g_node, v + 4 * N + pst.g_node, W.w0.data() + pst.g_node, pst.g_nodes, g);
       iS = f[0] + g[0];
       iSig = f[1] + g[1];
     } else if (pst.integrates) {
       double f[4], g[4];
-      const std::size_t nf = detail::kKernelOrder, nodes[2] = {pst.f_node, pst.g_node}, lens[2] = {nf, pst.g_nodes};
+      const std::size_t nodes[2] = {pst.f_node, pst.g_node}, lens[2] = {pst.f_nodes, pst.g_nodes};
       double* res[2] = {f, g};
       for (int seg = 0; seg < 2; ++seg) {
         const std::size_t o = nodes[seg];

@@ -100,6 +100,11 @@ struct SolverOptions {
   // Target relative accuracy of the wavenumber integrals. Default meets the brief's 1e-6 (bonded,
   // below surface) / 1e-5 (surface, frictionless, springs) against the converged references.
   double relative_tolerance = 1e-8;
+  // Gauss–Legendre nodes per wavenumber panel of the kernel: 12 (default) or 8. With 8 the
+  // answers move by 1e-7 to 6e-6 relative (every reference case within 1e-5, not the 1e-6 that
+  // 12 meets below the surface) and a solve has a third fewer wavenumbers; the design run uses 8
+  // (docs/design-simulation.md "Speed"), `respond` and `simulate` 12. Throws InputError otherwise.
+  int kernel_order = 12;
   // A point in the top layer at depth z and distance r > a from a load of radius a is evaluated
   // as the homogeneous half-space field of the top layer's material (closed form in depth, a
   // 16-node quadrature round the load) plus the layered-minus-half-space residual when

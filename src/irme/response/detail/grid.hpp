@@ -27,12 +27,16 @@
 
 namespace irme::response::detail {
 
+// Kernel nodes per panel: kKernelOrder by default, or kCoarseKernelOrder (SolverOptions::
+// kernel_order); never more than kKernelOrder.
 inline constexpr int kKernelOrder = 12;
+inline constexpr int kCoarseKernelOrder = 8;
 inline constexpr int kFineOrder = 16;
 // First panel [0, kBeta/H]; geometric ratio 2.
 inline constexpr double kBeta = 0.25;
 
-// Gauss–Legendre nodes (ascending) and weights on [-1, 1].
+// Gauss–Legendre nodes (ascending) and weights on [-1, 1]; order kKernelOrder,
+// kCoarseKernelOrder or kFineOrder.
 const std::vector<double>& gauss_nodes(int order);
 const std::vector<double>& gauss_weights(int order);
 
@@ -65,18 +69,18 @@ inline constexpr std::size_t kMaxPanels = 4096;
 
 KernelGrid make_kernel_grid(double reference_depth_m);
 
-// Kernel nodes of the panels, kKernelOrder per panel, in the panels' order.
-std::vector<double> kernel_nodes(const std::vector<Panel>& panels);
+// Kernel nodes of the panels, `order` per panel, in the panels' order.
+std::vector<double> kernel_nodes(const std::vector<Panel>& panels, int order = kKernelOrder);
 
 // Product-integration weights for one (load radius a, distance r) on the panels p with use[p]:
-// five arrays of panels.size()·kKernelOrder weights (zero on the unused panels) for the Bessel
+// five arrays of panels.size()·order weights (zero on the unused panels) for the Bessel
 // factors J1(ma)J0(mr)/m, J1(ma)J1(mr)/m, J1(ma)J0(mr), J1(ma)J1(mr), J1(ma)J2(mr). The weights
 // of a panel depend on that panel, a and r only.
 struct RadialWeights {
   std::vector<double> w0m, w1m, w0, w1, w2;
 };
 RadialWeights radial_weights(const std::vector<Panel>& panels, const std::vector<char>& use, double a,
-                             double r);
+                             double r, int order = kKernelOrder);
 
 // The number of Bessel evaluation nodes radial_weights(panels, use, a, r) uses (a double, so that
 // an impossible request shows as a huge or infinite count rather than overflowing).
