@@ -1,7 +1,7 @@
 # One library per concern; dependencies run one way:
 #   core <- io <- report
 #   core <- materials <- response (the interface reader)
-#   materials <- identify ; response + materials + io + climate <- simulate
+#   materials <- identify ; response + materials + io + climate + engine <- simulate
 #   core + io <- climate
 #   core + io <- traffic
 irme_module(core DEPS nlohmann_json::nlohmann_json fmt::fmt)
@@ -12,7 +12,7 @@ irme_module(response DEPS irme::core irme::io irme::materials Eigen3::Eigen)
 irme_module(materials DEPS irme::core irme::io)
 irme_module(identify DEPS irme::materials irme::io irme::report Ceres::ceres Eigen3::Eigen)
 irme_module(climate DEPS irme::core irme::io Eigen3::Eigen)
-irme_module(simulate DEPS irme::response irme::materials irme::io irme::report irme::identify irme::climate)
+irme_module(simulate DEPS irme::response irme::materials irme::io irme::report irme::identify irme::climate irme::engine)
 irme_module(traffic DEPS irme::core irme::io)
 irme_module(engine DEPS irme::response irme::materials irme::io Eigen3::Eigen)
 irme_module(design DEPS irme::engine irme::simulate irme::traffic irme::climate irme::response irme::materials irme::io irme::report)

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "irme/core/error.hpp"
+#include "irme/engine/driver.hpp"
 #include "irme/io/csv.hpp"
 #include "irme/materials/time_hardening.hpp"
 #include "irme/simulate/climate.hpp"
@@ -48,8 +49,11 @@ namespace {
 // The response engine refused a structure that the simulation computed from valid-looking project
 // values (an unbound modulus that overflows under a huge load_exponent, say). Its pointer names a
 // computed value ("/layers/2/modulus"), not a key of the project file: say so, and when.
+InputError computed_error(const InputError& e, const std::string& when, const std::string& where = "") {
+  return InputError(where.empty() ? e.where() : where, when + ", computed from the project: " + e.message());
+}
 [[noreturn]] void rethrow_computed(const InputError& e, const std::string& when, const std::string& where = "") {
-  throw InputError(where.empty() ? e.where() : where, when + ", computed from the project: " + e.message());
+  throw computed_error(e, when, where);
 }
 
 }  // namespace
@@ -290,61 +294,92 @@ bool finite_state(const State& s) {
 
 }  // namespace
 
+namespace {
+
+using HvsRecorder = engine::StepRecorder<State, HourRecord>;
+
+// Passes each committed hour on to the run's recorders.
+class HourForwarder : public HvsRecorder {
+ public:
+  explicit HourForwarder(const std::vector<Recorder*>& r) : recorders_(r) {}
+  void committed(std::int64_t, const State&, const HourRecord& h) override {
+    for (auto* r : recorders_) r->record_hour(h);
+  }
+
+ private:
+  const std::vector<Recorder*>& recorders_;
+};
+
+// The MDD: deflections of the committed state at the scheduled hour boundaries, at every
+// measurement load, passed on to the run's recorders.
+class MddRecorder : public HvsRecorder {
+ public:
+  MddRecorder(const HvsSimulation& sim, std::set<std::int64_t> boundaries, const std::vector<Recorder*>& r,
+              SimulationTimings& tm)
+      : sim_(sim), boundaries_(std::move(boundaries)), recorders_(r), tm_(tm) {}
+  void initial(const State& s) override { record(0, s); }
+  void committed(std::int64_t done, const State& s, const HourRecord&) override { record(done, s); }
+
+ private:
+  void record(std::int64_t k, const State& s) {
+    if (!boundaries_.count(k)) return;
+    for (double P : sim_.project().measurements.loads_N) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto d = sim_.deflections(s, k, P);
+      tm_.measurement_response_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      ++tm_.measurement_solves;
+      for (double x : d.deflection_m)
+        if (!std::isfinite(x)) throw engine::StepFailure("non-finite deflection");
+      for (auto* r : recorders_) r->record_deflections(d);
+    }
+  }
+  const HvsSimulation& sim_;
+  std::set<std::int64_t> boundaries_;
+  const std::vector<Recorder*>& recorders_;
+  SimulationTimings& tm_;
+};
+
+}  // namespace
+
 SimulationSummary HvsSimulation::run(const std::vector<Recorder*>& recorders, const RunOptions& options) const {
-  const auto N = static_cast<std::int64_t>(project_.hours());
   const int m = project_.settings.increments_per_hour;
-  const auto boundaries = record_boundaries(boundary_reps_, project_.measurements, options.extra_repetitions,
-                                            options.regular_records);
   SimulationSummary summary;
   const auto start = std::chrono::steady_clock::now();
   auto& tm = summary.timings;
-  State committed = initial_state();
-  auto record_boundary = [&](std::int64_t k) {
-    if (!boundaries.count(k)) return;
-    for (double P : project_.measurements.loads_N) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const auto d = deflections(committed, k, P);
-      tm.measurement_response_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      ++tm.measurement_solves;
-      for (double x : d.deflection_m)
-        if (!std::isfinite(x)) throw std::runtime_error("non-finite deflection");
-      for (auto* r : recorders) r->record_deflections(d);
-    }
+
+  // The HVS steps: hour h is m increments of one dual-wheel single-axle load (trial_step).
+  engine::Steps<State, HourRecord> steps;
+  steps.count = static_cast<std::int64_t>(project_.hours());
+  steps.substeps = [m](std::int64_t) { return m; };
+  steps.advance = [&](std::int64_t h, int j, State& trial, HourRecord& rec) {
+    trial = trial_step(trial, h * m + j, j == 0 ? &rec : nullptr, &tm.traffic_response_s);
+    ++tm.traffic_solves;
   };
-  try {
-    record_boundary(0);
-    for (std::int64_t h = 0; h < N; ++h) {
-      HourRecord rec;
-      State trial = committed;
-      for (int j = 0; j < m; ++j) trial = trial_step(trial, h * m + j, j == 0 ? &rec : nullptr, &tm.traffic_response_s);
-      tm.traffic_solves += m;
-      if (!finite_state(trial)) {
-        summary.usable = false;
-        summary.message = "hour " + std::to_string(h) + ": damage or traffic became non-finite or left [0, 1)";
-        break;
-      }
-      for (const auto& row : rec.conditions.modulus_MPa)
-        if (!std::isfinite(row) || row <= 0.0) {
-          summary.usable = false;
-          summary.message = "hour " + std::to_string(h) + ": a layer modulus is not a positive finite number";
-        }
-      if (!summary.usable) break;
-      committed = std::move(trial);  // commit
-      rec.damage = committed.damage;
-      rec.cumulative_repetitions = committed.repetitions;
-      rec.cumulative_esal = committed.esal;
-      summary.hours_done = h + 1;
-      for (auto* r : recorders) r->record_hour(rec);
-      record_boundary(h + 1);
-      if (options.progress) options.progress(h + 1, N);
-    }
-  } catch (const InputError& e) {
-    rethrow_computed(e, "at hour " + std::to_string(summary.hours_done));
-  } catch (const std::runtime_error& e) {
-    summary.usable = false;
-    summary.message = "hour " + std::to_string(summary.hours_done) + ": " + e.what();
-  }
-  summary.final_state = committed;
+  steps.check = [](std::int64_t, const State& trial, const HourRecord& rec) {
+    if (!finite_state(trial)) throw engine::StepFailure("damage or traffic became non-finite or left [0, 1)");
+    for (double E : rec.conditions.modulus_MPa)
+      if (!std::isfinite(E) || E <= 0.0) throw engine::StepFailure("a layer modulus is not a positive finite number");
+  };
+  steps.finish = [](std::int64_t, const State& committed, HourRecord& rec) {
+    rec.damage = committed.damage;
+    rec.cumulative_repetitions = committed.repetitions;
+    rec.cumulative_esal = committed.esal;
+  };
+  steps.where = [](const engine::Location& loc) { return "hour " + std::to_string(loc.steps_done); };
+  steps.located = [](const InputError& e, const engine::Location& loc) {
+    return computed_error(e, "at hour " + std::to_string(loc.steps_done));
+  };
+
+  HourForwarder hours(recorders);
+  MddRecorder mdd(*this,
+                  record_boundaries(boundary_reps_, project_.measurements, options.extra_repetitions, options.regular_records),
+                  recorders, tm);
+  State committed = initial_state();
+  const auto outcome = engine::drive<State, HourRecord>(steps, committed, {&hours, &mdd}, options.progress);
+  summary.usable = outcome.usable;
+  summary.message = outcome.message;
+  summary.hours_done = outcome.steps_done;
+  summary.final_state = std::move(committed);
   tm.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }
