@@ -154,6 +154,32 @@ TEST(HvsSimulation, FrictionlessLiftsAreDrivenByTheirOwnBottoms) {
   EXPECT_LT(rec.conditions.modulus_MPa[2], rb.conditions.modulus_MPa[2]);
 }
 
+// The hour loop runs on the engine's driver: a recorder that fails after hour 10 was committed
+// stops the run there; the summary's state is the committed one (ten trial steps from the
+// initial state), and the MDD recorder, after it in the order, did not see boundary 10.
+TEST(HvsSimulation, ARecorderFailureStopsAfterTheCommittedHour) {
+  const HvsSimulation sim(project_of(short_doc()));
+  struct Failing : Recorder {
+    void record_hour(const HourRecord& h) override {
+      if (h.hour == 9) throw std::runtime_error("recorder full");
+    }
+  } failing;
+  MemoryRecorder rec;
+  const auto summary = sim.run({&rec, &failing});
+  EXPECT_FALSE(summary.usable);
+  EXPECT_EQ(summary.message, "hour 10: recorder full");
+  EXPECT_EQ(summary.hours_done, 10);
+  State s = sim.initial_state();
+  for (std::int64_t k = 0; k < 10; ++k) s = sim.trial_step(s, k, nullptr);
+  EXPECT_EQ(summary.final_state.increments, 10);
+  EXPECT_EQ(summary.final_state.damage, s.damage);
+  EXPECT_EQ(summary.final_state.repetitions, 500000.0);
+  ASSERT_EQ(rec.hours.size(), 10u);
+  EXPECT_EQ(rec.hours.back().damage, s.damage);
+  ASSERT_EQ(rec.deflections.size(), 4u);  // boundaries 0 and 5, at 40 and 100 kN
+  EXPECT_EQ(rec.deflections.back().boundary, 5);
+}
+
 struct RunResult {
   MemoryRecorder rec;
   SimulationSummary summary;

@@ -11,6 +11,7 @@
 
 #include "irme/core/error.hpp"
 #include "irme/design/design.hpp"
+#include "irme/engine/driver.hpp"
 #include "irme/engine/group_response.hpp"
 #include "irme/io/csv.hpp"
 #include "irme/materials/time_hardening.hpp"
@@ -362,30 +363,54 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     return e;
   };
 
-  double age_prev = 0.0, pwc_prev = 0.0, rut_prev = 0.0;
-  std::optional<double> fail_crack, fail_rut;
-  try {
-    for (std::size_t inc = 0; inc < NI; ++inc) {
-      const std::int64_t d0 = std::int64_t(inc) * p.time.increment_days;
-      const std::int64_t d1 = std::min<std::int64_t>(d0 + p.time.increment_days, life_days);
-      const std::int64_t mid = d0 + (d1 - d0) / 2;  // the representative (middle) day
-      const Date mid_date = civil_from_days(start_day + mid);
-      const int doy = day_of_year(mid_date);
-      const double age_months = materials::age_months_from_days(double(mid) + 0.5);
-      const double inc_trucks = tr.trucks_between(double(d0) / 365.0, double(d1) / 365.0, daily0);
-      State trial = committed;
-      IncrementRecord rec;
-      rec.increment = inc + 1;
-      rec.E_min_MPa.assign(n, inf);
-      rec.E_max_MPa.assign(n, -inf);
-      rec.aging_factor.assign(n, 1.0);
-      for (std::size_t a = 0; a < A; ++a) rec.aging_factor[a] = aging[a].active() ? aging[a].factor(age_months) : 1.0;
-      for (std::size_t per = 0; per < periods.size(); ++per) {
+  // ---- The steps on the engine's driver: step = increment (its representative day), substep =
+  // period of the day; the driver commits each increment and shows it to the recorders.
+  struct Record {
+    IncrementRecord increment;
+    std::vector<PeriodRecord> periods;
+  };
+  struct Increment {  // the increment being computed (set by begin)
+    std::int64_t d0 = 0, d1 = 0, mid = 0;
+    Date mid_date;
+    int doy = 0;
+    double age_months = 0.0, trucks = 0.0;
+  } cur;
+  const auto period_where = [&](std::int64_t inc, int per) {
+    return fmt::format("increment {} ({}), period {}", inc + 1, format_date(cur.mid_date), per + 1);
+  };
+  engine::Steps<State, Record> steps;
+  steps.count = static_cast<std::int64_t>(NI);
+  steps.substeps = [&](std::int64_t) { return static_cast<int>(periods.size()); };
+  steps.where = [&](const engine::Location& loc) {
+    return loc.substep >= 0 ? period_where(loc.step, loc.substep)
+                            : fmt::format("increment {} ({})", loc.step + 1, format_date(cur.mid_date));
+  };
+  steps.begin = [&](std::int64_t inc, const State&, Record& r) {
+    cur.d0 = inc * p.time.increment_days;
+    cur.d1 = std::min<std::int64_t>(cur.d0 + p.time.increment_days, life_days);
+    cur.mid = cur.d0 + (cur.d1 - cur.d0) / 2;  // the representative (middle) day
+    cur.mid_date = civil_from_days(start_day + cur.mid);
+    cur.doy = day_of_year(cur.mid_date);
+    cur.age_months = materials::age_months_from_days(double(cur.mid) + 0.5);
+    cur.trucks = tr.trucks_between(double(cur.d0) / 365.0, double(cur.d1) / 365.0, daily0);
+    auto& rec = r.increment;
+    rec.increment = static_cast<std::size_t>(inc) + 1;
+    rec.E_min_MPa.assign(n, inf);
+    rec.E_max_MPa.assign(n, -inf);
+    rec.aging_factor.assign(n, 1.0);
+    for (std::size_t a = 0; a < A; ++a) rec.aging_factor[a] = aging[a].active() ? aging[a].factor(cur.age_months) : 1.0;
+  };
+  // One period of the increment's representative day, from the state at the period's start.
+  steps.advance = [&](std::int64_t inc_, int per_, State& trial, Record& r) {
+        const auto inc = static_cast<std::size_t>(inc_);
+        const auto per = static_cast<std::size_t>(per_);
+        auto& rec = r.increment;
+        const std::int64_t d0 = cur.d0, d1 = cur.d1, mid = cur.mid;
+        const int doy = cur.doy;
+        const double inc_trucks = cur.trucks;
         const auto& q = periods[per];
         const std::int64_t day = mid + (q.start_hour < first_start ? 1 : 0);
-        const auto where = [&](const std::string& what) {
-          return fmt::format("increment {} ({}), period {}: {}", inc + 1, format_date(mid_date), per + 1, what);
-        };
+        const auto where = [&](const std::string& what) { return period_where(inc_, per_) + ": " + what; };
         const std::int64_t day_first = p.time.increment_mean_temperatures ? d0 + (day - mid) : day;
         const std::int64_t day_last = p.time.increment_mean_temperatures ? d1 - 1 + (day - mid) : day;
         const auto period_mean = [&](double z) {
@@ -434,14 +459,14 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
             E[i] = materials::unbound_modulus_MPa(layers[i].spec.unbound, S, P_dual) * materials::seasonal_factor(layers[i].seasonal, doy);
             Ei[i] = E[i];
             if (!std::isfinite(E[i]) || !(E[i] > 0.0))
-              throw std::runtime_error(where(fmt::format("the modulus of layer \"{}\" is {} MPa", layers[i].spec.name, E[i])));
+              throw engine::StepFailure(fmt::format("the modulus of layer \"{}\" is {} MPa", layers[i].spec.name, E[i]));
           }
         };
         unbound(40e3);
         prec.modulus_MPa = E;
         for (std::size_t i = 0; i < n; ++i) {
           if (!std::isfinite(E[i]) || !(E[i] > 0.0))
-            throw std::runtime_error(where(fmt::format("the modulus of layer \"{}\" is {} MPa", layers[i].spec.name, E[i])));
+            throw engine::StepFailure(fmt::format("the modulus of layer \"{}\" is {} MPa", layers[i].spec.name, E[i]));
           rec.E_min_MPa[i] = std::min(rec.E_min_MPa[i], E[i]);
           rec.E_max_MPa[i] = std::max(rec.E_max_MPa[i], E[i]);
         }
@@ -569,49 +594,70 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         // Checks; the period's result is the next period's start.
         for (std::size_t i = 0; i < n; ++i)
           if (!std::isfinite(trial.damage[i]) || trial.damage[i] < 0.0)
-            throw std::runtime_error(where(fmt::format("the damage of layer \"{}\" is {}", layers[i].spec.name, trial.damage[i])));
+            throw engine::StepFailure(fmt::format("the damage of layer \"{}\" is {}", layers[i].spec.name, trial.damage[i]));
         for (std::size_t j = 0; j < sublayers.size(); ++j)
           if (!std::isfinite(trial.eps_p[j]))
-            throw std::runtime_error(where(fmt::format("the permanent strain of layer \"{}\" at depth {} m is {}",
-                                                       layers[sublayers[j].layer].spec.name, sublayers[j].z_mid_m, trial.eps_p[j])));
+            throw engine::StepFailure(fmt::format("the permanent strain of layer \"{}\" at depth {} m is {}",
+                                                       layers[sublayers[j].layer].spec.name, sublayers[j].z_mid_m, trial.eps_p[j]));
         for (std::size_t j = 0; j < unbound_ruts.size(); ++j)
           if (!std::isfinite(trial.delta_m[j]))
-            throw std::runtime_error(where(fmt::format("the permanent deformation of layer \"{}\" is {}",
-                                                       layers[unbound_ruts[j].layer].spec.name, trial.delta_m[j])));
-        if (!std::isfinite(trial.esal) || !std::isfinite(trial.trucks)) throw std::runtime_error(where("the traffic is not finite"));
-        result.periods.push_back(std::move(prec));
-      }
-      // Commit the increment; the records (recorders) see committed increments only.
-      committed = std::move(trial);
-      rec.date = civil_from_days(start_day + d1 - 1);
-      rec.age_years = double(d1) / 365.0;
-      rec.cumulative_trucks = committed.trucks;
-      rec.cumulative_esal = committed.esal;
-      rec.damage = committed.damage;
-      rec.rut_m.assign(n, 0.0);
-      for (std::size_t j = 0; j < sublayers.size(); ++j) rec.rut_m[sublayers[j].layer] += committed.eps_p[j] * sublayers[j].thickness_m;
-      for (std::size_t j = 0; j < unbound_ruts.size(); ++j) rec.rut_m[unbound_ruts[j].layer] += committed.delta_m[j];
-      rec.rut_total_m = 0.0;
-      for (double r : rec.rut_m) rec.rut_total_m += r;
-      rec.pwc_percent = materials::pwc_percent(p.cracking, committed.damage[0]);
+            throw engine::StepFailure(fmt::format("the permanent deformation of layer \"{}\" is {}",
+                                                       layers[unbound_ruts[j].layer].spec.name, trial.delta_m[j]));
+        if (!std::isfinite(trial.esal) || !std::isfinite(trial.trucks)) throw engine::StepFailure("the traffic is not finite");
+        r.periods.push_back(std::move(prec));
+  };
+  // The committed increment's record: dates and distresses of the state at its end.
+  steps.finish = [&](std::int64_t, const State& committed, Record& r) {
+    auto& rec = r.increment;
+    rec.date = civil_from_days(start_day + cur.d1 - 1);
+    rec.age_years = double(cur.d1) / 365.0;
+    rec.cumulative_trucks = committed.trucks;
+    rec.cumulative_esal = committed.esal;
+    rec.damage = committed.damage;
+    rec.rut_m.assign(n, 0.0);
+    for (std::size_t j = 0; j < sublayers.size(); ++j) rec.rut_m[sublayers[j].layer] += committed.eps_p[j] * sublayers[j].thickness_m;
+    for (std::size_t j = 0; j < unbound_ruts.size(); ++j) rec.rut_m[unbound_ruts[j].layer] += committed.delta_m[j];
+    rec.rut_total_m = 0.0;
+    for (double x : rec.rut_m) rec.rut_total_m += x;
+    rec.pwc_percent = materials::pwc_percent(p.cracking, committed.damage[0]);
+  };
+
+  // The recorder of the result: committed increments and their periods, and the ages at which
+  // cracking and rutting reach their limits (interpolated linearly in age within the increment).
+  class ResultRecorder : public engine::StepRecorder<State, Record> {
+   public:
+    ResultRecorder(DesignResult& result, const DesignProject& p) : result_(result), p_(p) {}
+    void committed(std::int64_t, const State&, const Record& r) override {
+      const auto& rec = r.increment;
       const auto crossing = [&](double prev, double now, double limit) {
         const double t = now > prev ? (limit - prev) / (now - prev) : 1.0;
-        return age_prev + std::clamp(t, 0.0, 1.0) * (rec.age_years - age_prev);
+        return age_prev_ + std::clamp(t, 0.0, 1.0) * (rec.age_years - age_prev_);
       };
-      if (!fail_crack && rec.pwc_percent >= p.limits.pwc_percent) fail_crack = crossing(pwc_prev, rec.pwc_percent, p.limits.pwc_percent);
-      if (!fail_rut && rec.rut_total_m >= p.limits.rut_m) fail_rut = crossing(rut_prev, rec.rut_total_m, p.limits.rut_m);
-      age_prev = rec.age_years;
-      pwc_prev = rec.pwc_percent;
-      rut_prev = rec.rut_total_m;
-      result.increments.push_back(std::move(rec));
-      if (options.progress) options.progress(inc + 1, NI);
+      if (!fail_crack && rec.pwc_percent >= p_.limits.pwc_percent) fail_crack = crossing(pwc_prev_, rec.pwc_percent, p_.limits.pwc_percent);
+      if (!fail_rut && rec.rut_total_m >= p_.limits.rut_m) fail_rut = crossing(rut_prev_, rec.rut_total_m, p_.limits.rut_m);
+      age_prev_ = rec.age_years;
+      pwc_prev_ = rec.pwc_percent;
+      rut_prev_ = rec.rut_total_m;
+      result_.periods.insert(result_.periods.end(), r.periods.begin(), r.periods.end());
+      result_.increments.push_back(rec);
     }
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::runtime_error& e) {
-    result.usable = false;
-    result.message = e.what();
-  }
+    std::optional<double> fail_crack, fail_rut;
+
+   private:
+    DesignResult& result_;
+    const DesignProject& p_;
+    double age_prev_ = 0.0, pwc_prev_ = 0.0, rut_prev_ = 0.0;
+  } recorder(result, p);
+
+  engine::Progress progress;
+  if (options.progress)
+    progress = [&](std::int64_t done, std::int64_t total) {
+      options.progress(static_cast<std::size_t>(done), static_cast<std::size_t>(total));
+    };
+  const auto outcome = engine::drive<State, Record>(steps, committed, {&recorder}, progress);
+  result.usable = outcome.usable;
+  result.message = outcome.message;
+  const auto fail_crack = recorder.fail_crack, fail_rut = recorder.fail_rut;
   result.failures.push_back({"cracking", p.limits.pwc_percent, fail_crack});
   result.failures.push_back({"rutting", p.limits.rut_m, fail_rut});
   for (std::size_t i = 0; i < n; ++i) result.temperature_depths_m.push_back(i < A ? z_third[i] : kNaN);
