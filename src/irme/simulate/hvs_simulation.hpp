@@ -15,6 +15,9 @@
 // Responses and moduli inside an increment are those at its start (non-iterative). Time is
 // derived from the integer increment index, never accumulated. MDD deflections are computed on
 // committed states (hour boundaries) at the measurement loads and speed, relative to the anchor.
+// run() drives the hours on the engine's one driver (engine/driver.hpp, shared with the design
+// life): an hour is a step of m increments (trial_step), checked after its last increment, then
+// committed; the hour records and the MDD deflections are recorders of committed states.
 //
 // Units: SI at the interfaces (m, N, Pa), except names carrying a unit (modulus_MPa,
 // temperature_C, microstrain). Not thread-safe for concurrent run() calls on one object.
