@@ -6,12 +6,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "irme/design/design.hpp"
+#include "irme/engine/temperatures.hpp"
 #include "irme/simulate/hvs_simulation.hpp"
 
 namespace {
@@ -209,3 +213,41 @@ TEST(DesignAging, AgingStiffensTheAsphaltWithinTheSanityWindow) {
 }
 
 }  // namespace
+
+namespace {
+
+// 20 °C everywhere, except not a number from 17:00 on from day 65 (the third 30-day increment's
+// representative day is day 75; its second period, 17:00–21:00, reads those hours).
+class NanAfterDay65 : public irme::engine::HourlyTemperatures {
+ public:
+  std::int64_t hours() const override { return std::numeric_limits<std::int64_t>::max(); }
+  double at(std::int64_t hour, double) const override {
+    return hour >= 65 * 24 && hour % 24 >= 17 ? std::numeric_limits<double>::quiet_NaN() : 20.0;
+  }
+};
+
+}  // namespace
+
+// The design life runs on the engine's driver: a non-finite value in period 2 of increment 3
+// stops the run there, naming the increment, its representative date and the period; only the
+// two committed increments and their periods are recorded, and progress saw those two.
+TEST(DesignCommittedState, AFailingPeriodRecordsOnlyTheCommittedIncrements) {
+  json d = design_json(1.0, 30);
+  d["distress"] = {{"aging", "none"}};
+  irme::design::DesignRunOptions o;
+  o.temperatures = std::make_shared<NanAfterDay65>();
+  std::vector<std::size_t> progress;
+  o.progress = [&](std::size_t done, std::size_t total) {
+    progress.push_back(done);
+    EXPECT_EQ(total, 13u);  // 365 days in 30-day increments
+  };
+  const auto r = irme::design::run_design(irme::design::parse_design_project(d, "."), o);
+  EXPECT_FALSE(r.usable);
+  EXPECT_EQ(r.message.rfind("increment 3 (2027-06-15), period 2: the modulus of layer ", 0), 0u) << r.message;
+  EXPECT_NE(r.message.find("nan MPa"), std::string::npos) << r.message;
+  ASSERT_EQ(r.increments.size(), 2u);
+  EXPECT_EQ(r.periods.size(), 10u);  // 2 increments × 5 periods; none of the failed increment
+  EXPECT_EQ(r.periods.back().increment, 2u);
+  EXPECT_EQ(progress, (std::vector<std::size_t>{1, 2}));
+  EXPECT_GT(r.increments[1].damage[0], r.increments[0].damage[0]);
+}
