@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Dense>
 #include <ceres/ceres.h>
 #include <glog/logging.h>
 #include <fmt/core.h>
@@ -19,7 +20,10 @@ struct StartOutcome {
   ceres::Solver::Summary summary;
 };
 
+bool bounded(const LeastSquaresProblem& p) { return !p.lower.empty() || !p.upper.empty(); }
+
 void set_bounds(ceres::Problem& pb, double* x, const LeastSquaresProblem& p) {
+  if (!bounded(p)) return;
   for (std::size_t i = 0; i < p.names.size(); ++i) {
     pb.SetParameterLowerBound(x, static_cast<int>(i), p.lower[i]);
     pb.SetParameterUpperBound(x, static_cast<int>(i), p.upper[i]);
@@ -55,7 +59,8 @@ LeastSquaresResult solve_multistart(const LeastSquaresProblem& p, const std::vec
   for (const auto& start : starts) {
     StartOutcome o;
     o.x = start;
-    for (std::size_t i = 0; i < np; ++i) o.x[i] = std::clamp(o.x[i], p.lower[i], p.upper[i]);
+    if (bounded(p))
+      for (std::size_t i = 0; i < np; ++i) o.x[i] = std::clamp(o.x[i], p.lower[i], p.upper[i]);
     ceres::Problem pb;
     p.add_residuals(pb, o.x.data());
     set_bounds(pb, o.x.data(), p);
@@ -76,6 +81,7 @@ LeastSquaresResult solve_multistart(const LeastSquaresProblem& p, const std::vec
     result.message = fmt::format("no start converged ({} tried; best: {}: {})", result.starts, result.termination,
                                  best.summary.message);
   }
+  result.report = best.summary.BriefReport();
   result.iterations = static_cast<int>(best.summary.iterations.size());
   result.internal = best.x;
 
@@ -101,8 +107,25 @@ LeastSquaresResult solve_multistart(const LeastSquaresProblem& p, const std::vec
   const double s2 = dof > 0 ? st.ssr / dof : std::numeric_limits<double>::quiet_NaN();
   st.residual_standard_error = std::sqrt(s2);
 
+  result.evaluated = finite_jacobian;
+
   std::vector<double> cov_internal(np * np, std::numeric_limits<double>::quiet_NaN());
-  {
+  if (p.covariance == CovarianceMethod::normal_equations) {
+    if (std::isfinite(s2) && finite_jacobian) {
+      Eigen::MatrixXd J = Eigen::MatrixXd::Zero(jacobian.num_rows, jacobian.num_cols);
+      for (int r = 0; r < jacobian.num_rows; ++r)
+        for (int k = jacobian.rows[r]; k < jacobian.rows[r + 1]; ++k) J(r, jacobian.cols[k]) = jacobian.values[k];
+      const Eigen::MatrixXd JtJ = J.transpose() * J;
+      const Eigen::FullPivLU<Eigen::MatrixXd> lu(JtJ);
+      st.covariance_available = lu.isInvertible();
+      if (st.covariance_available) {
+        const Eigen::MatrixXd inverse = lu.inverse();
+        for (std::size_t i = 0; i < np; ++i)
+          for (std::size_t j = 0; j < np; ++j)
+            cov_internal[i * np + j] = inverse(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+      }
+    }
+  } else {
     ceres::Covariance::Options co;
     co.algorithm_type = ceres::DENSE_SVD;
     co.num_threads = 1;
@@ -135,19 +158,26 @@ LeastSquaresResult solve_multistart(const LeastSquaresProblem& p, const std::vec
     ParameterEstimate e;
     e.name = p.names[i];
     e.value = result.parameters[i];
-    e.lower_bound = is_log(p, i) ? std::exp(p.lower[i]) : p.lower[i];
-    e.upper_bound = is_log(p, i) ? std::exp(p.upper[i]) : p.upper[i];
-    const double tol = 1e-6 * (p.upper[i] - p.lower[i]);
-    e.at_bound = x[i] - p.lower[i] <= tol || p.upper[i] - x[i] <= tol;
-    e.standard_error = st.covariance_available ? std::sqrt(std::max(st.covariance[i][i], 0.0))
-                                               : std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    const double lower = bounded(p) ? p.lower[i] : -inf, upper = bounded(p) ? p.upper[i] : inf;
+    e.lower_bound = is_log(p, i) ? std::exp(lower) : lower;
+    e.upper_bound = is_log(p, i) ? std::exp(upper) : upper;
+    const double tol = 1e-6 * (upper - lower);
+    e.at_bound = bounded(p) && (x[i] - lower <= tol || upper - x[i] <= tol);
+    if (!st.covariance_available) {
+      e.standard_error = std::numeric_limits<double>::quiet_NaN();
+    } else if (p.covariance == CovarianceMethod::normal_equations) {
+      e.standard_error = jac[i] * std::sqrt(std::max(0.0, s2 * cov_internal[i * np + i]));
+    } else {
+      e.standard_error = std::sqrt(std::max(st.covariance[i][i], 0.0));
+    }
     st.parameters.push_back(e);
   }
   // A parameter whose standard error (in the fitted, internal units: ln A for A) is wider than
   // its whole bound interval is not determined by the data: its value is wherever the solver
   // stopped, typically on a bound (beams that lose no stiffness gave A = 1e10 and beta = +2,
   // both at their bounds, "usable"). Such a fit is not usable (docs/identification.md).
-  if (result.usable && st.covariance_available) {
+  if (result.usable && st.covariance_available && bounded(p)) {
     std::string undetermined;
     for (std::size_t i = 0; i < np; ++i) {
       const double se_internal = std::sqrt(std::max(s2 * cov_internal[i * np + i], 0.0));

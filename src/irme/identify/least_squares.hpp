@@ -38,9 +38,23 @@ class QuietCeresLog {
   int saved_;
 };
 
+// How the covariance s²·(JᵀJ)⁻¹ is computed at the optimum.
+enum class CovarianceMethod {
+  // ceres::Covariance (dense SVD of J, which it evaluates once more); the lab fits.
+  ceres_dense_svd,
+  // From the Jacobian already evaluated at the optimum: JᵀJ inverted by Eigen's full-pivot LU
+  // (singular when the LU says it is not invertible), no further model evaluation; for models
+  // where one evaluation is a whole simulation (calibrate). The standard error of a log-fitted
+  // parameter is value·se(ln value).
+  normal_equations,
+};
+
 struct LeastSquaresProblem {
   std::vector<std::string> names;
-  std::vector<double> lower;   // bounds in the fitted (internal) parameterisation
+  // Bounds in the fitted (internal) parameterisation; both empty = unbounded (no bound is set on
+  // the Ceres problem, no parameter is "at its bound", and none is judged undetermined by its
+  // standard error against the bound interval).
+  std::vector<double> lower;
   std::vector<double> upper;
   std::vector<bool> log_parameter;  // empty = none
   std::function<void(ceres::Problem&, double* parameters)> add_residuals;
@@ -48,6 +62,7 @@ struct LeastSquaresProblem {
   double function_tolerance = 1e-12;
   double gradient_tolerance = 1e-12;
   double parameter_tolerance = 1e-10;
+  CovarianceMethod covariance = CovarianceMethod::ceres_dense_svd;
 };
 
 struct LeastSquaresResult : FitOutcome {
@@ -55,6 +70,8 @@ struct LeastSquaresResult : FitOutcome {
   std::vector<double> internal;    // fitted parameterisation
   std::vector<double> residuals;
   FitStatistics statistics;        // r2 left at 0: the caller knows what the measured values are
+  bool evaluated = false;          // residuals and Jacobian evaluated, and finite, at the optimum
+  std::string report;              // Ceres's BriefReport() of the best start
 };
 
 LeastSquaresResult solve_multistart(const LeastSquaresProblem& problem, const std::vector<std::vector<double>>& starts);

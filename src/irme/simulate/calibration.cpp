@@ -10,10 +10,10 @@
 #include <tuple>
 
 #include <ceres/ceres.h>
-#include <Eigen/Dense>
 
 #include "irme/core/error.hpp"
 #include "irme/io/csv.hpp"
+#include "irme/simulate/calibration_parameters.hpp"
 
 namespace irme::simulate {
 namespace {
@@ -22,9 +22,10 @@ using Key = std::tuple<double, double, double>;  // repetitions, load, depth
 
 }  // namespace
 
-Project project_for_measurements(const nlohmann::json& document, const std::filesystem::path& directory,
-                                 const std::vector<DeflectionRow>& measured, const std::vector<std::string>& locations) {
-  Project p = parse_project(document, directory);
+namespace {
+
+// project_for_measurements on a parsed project.
+void use_measured_rows(Project& p, const std::vector<DeflectionRow>& measured, const std::vector<std::string>& locations) {
   auto& m = p.measurements;
   const std::vector<double> loads = m.loads_N, depths = m.depths_m;
   const std::vector<std::string> stations = m.stations;
@@ -78,6 +79,14 @@ Project project_for_measurements(const nlohmann::json& document, const std::file
                               "(/measurements/stations: " + names + ")");
     }
   }
+}
+
+}  // namespace
+
+Project project_for_measurements(const nlohmann::json& document, const std::filesystem::path& directory,
+                                 const std::vector<DeflectionRow>& measured, const std::vector<std::string>& locations) {
+  Project p = parse_project(document, directory);
+  use_measured_rows(p, measured, locations);
   return p;
 }
 
@@ -122,27 +131,27 @@ std::vector<DeflectionRow> run_at_measured(const Project& p, const std::vector<D
   return out;
 }
 
+// The residuals of one trial parameter vector: the typed project with the values applied, one
+// simulation.
 struct Evaluator {
-  nlohmann::json document;
-  std::filesystem::path directory;
+  const ProjectParameters* parameters = nullptr;
   const std::vector<DeflectionRow>* measured = nullptr;
   std::vector<std::size_t> used;  // measured rows with positive deflection
-  std::vector<std::string> pointers;
   std::vector<bool> log_param;
   mutable int simulations = 0;
   std::function<void(int, double)> progress;
 
   std::vector<double> start_internal, start_value;  // the start, fitted and as given
 
-  nlohmann::json with(const double* x) const {
-    nlohmann::json d = document;
-    for (std::size_t i = 0; i < pointers.size(); ++i) {
+  // The values (SI) of a point in the fitted parameterisation.
+  std::vector<double> values(const double* x) const {
+    std::vector<double> v(log_param.size());
+    for (std::size_t i = 0; i < v.size(); ++i) {
       // At the start the value as given: exp(log(150000)) is 149999.99999999994, which the
       // project refuses where a whole number is required.
-      const double v = x[i] == start_internal[i] ? start_value[i] : log_param[i] ? std::exp(x[i]) : x[i];
-      d[nlohmann::json::json_pointer(pointers[i])] = v;
+      v[i] = x[i] == start_internal[i] ? start_value[i] : log_param[i] ? std::exp(x[i]) : x[i];
     }
-    return d;
+    return v;
   }
 
   bool residuals(const double* x, double* r) const {
@@ -158,8 +167,7 @@ struct Evaluator {
 
   bool evaluate(const double* x, double* r) const {
     try {
-      const auto d = with(x);
-      const Project p = project_for_measurements(d, directory, *measured);
+      const Project p = parameters->apply(values(x));
       bool ok = true;
       const auto calc = run_at_measured(p, *measured, &ok, nullptr);
       if (!ok) return false;
@@ -191,12 +199,11 @@ CalibrationSummary calibrate(const nlohmann::json& document, const std::filesyst
                              const std::vector<DeflectionRow>& measured, const CalibrationOptions& options) {
   if (options.parameters.empty()) throw InputError("--parameter", "no parameters to fit");
   Evaluator ev;
-  ev.document = document;
-  ev.directory = directory;
   ev.measured = &measured;
   ev.progress = options.progress;
   CalibrationSummary s;
   std::vector<double> x;
+  std::vector<std::string> pointers;
   for (const auto& ptr : options.parameters) {
     nlohmann::json::json_pointer jp;
     try {
@@ -212,10 +219,10 @@ CalibrationSummary calibrate(const nlohmann::json& document, const std::filesyst
         throw InputError("--parameter", "\"" + ptr + "\" does not name a number in the project (use plain numbers for fitted values)");
       v = document.at(jp).get<double>();
     }
-    if (std::find(ev.pointers.begin(), ev.pointers.end(), ptr) != ev.pointers.end())
+    if (std::find(pointers.begin(), pointers.end(), ptr) != pointers.end())
       throw InputError("--parameter", "\"" + ptr + "\" given twice");
     const bool lg = v > 0.0;
-    ev.pointers.push_back(ptr);
+    pointers.push_back(ptr);
     ev.log_param.push_back(lg);
     x.push_back(lg ? std::log(v) : v);
     ev.start_internal.push_back(x.back());
@@ -230,56 +237,58 @@ CalibrationSummary calibrate(const nlohmann::json& document, const std::filesyst
   const std::size_t p = x.size();
   if (s.n <= p) throw InputError("--measured", "need more positive measured deflections (" + std::to_string(s.n) +
                                                    ") than parameters (" + std::to_string(p) + ")");
-  // Validate the starting point (bad input is an InputError, not a failed fit). The document
-  // itself, not ev.with(x): exp(log(150000)) = 149999.99999999994 made a valid whole-number start
-  // "must be a whole number".
-  (void)project_for_measurements(document, directory, measured, options.measured_locations);
+  // The project, parsed once (bad input is an InputError, not a failed fit). The document itself,
+  // not the start through exp(log()): exp(log(150000)) = 149999.99999999994 made a valid
+  // whole-number start "must be a whole number".
+  Project base = parse_project(document, directory);
+  const std::vector<double> document_depths = base.measurements.depths_m;
+  use_measured_rows(base, measured, options.measured_locations);
   // Each parameter must take a real number where it is: the start written as the fit writes it
   // (a double). "/measurements/record_every_hours" ran simulations before failing with "expected
-  // an integer, got 5.0"; now it is refused before the first one.
+  // an integer, got 5.0"; now it is refused before the first one. (The document is parsed once
+  // more per parameter here, to name the project's own error; the fit itself never re-parses.)
   for (std::size_t i = 0; i < p; ++i) {
     nlohmann::json d = document;
-    d[nlohmann::json::json_pointer(ev.pointers[i])] = ev.start_value[i];
+    d[nlohmann::json::json_pointer(pointers[i])] = ev.start_value[i];
     try {
       (void)project_for_measurements(d, directory, measured, options.measured_locations);
     } catch (const InputError& e) {
-      throw InputError("--parameter", "\"" + ev.pointers[i] + "\" cannot be calibrated: the project refuses a real "
+      throw InputError("--parameter", "\"" + pointers[i] + "\" cannot be calibrated: the project refuses a real "
                                       "number there (" + e.what() + ")");
     }
   }
+  const ProjectParameters parameters(document, std::move(base), document_depths, measured, pointers);
+  ev.parameters = &parameters;
 
-  ceres::NumericDiffOptions nd;
-  nd.relative_step_size = 1e-4;
-  auto* cost = new ceres::DynamicNumericDiffCostFunction<CostFunctor, ceres::CENTRAL>(new CostFunctor{&ev},
-                                                                                        ceres::TAKE_OWNERSHIP, nd);
-  cost->AddParameterBlock(static_cast<int>(p));
-  cost->SetNumResiduals(static_cast<int>(s.n));
-  ceres::Problem problem;
-  problem.AddResidualBlock(cost, nullptr, x.data());
-  ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = options.max_iterations;
-  so.function_tolerance = options.function_tolerance;
-  so.parameter_tolerance = options.parameter_tolerance;
-  so.gradient_tolerance = 1e-12;
-  so.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  {
-    const identify::QuietCeresLog quiet;  // "Terminating: Residual and Jacobian evaluation failed" etc.
-    ceres::Solve(so, &problem, &summary);
-  }
-  s.iterations = static_cast<int>(summary.iterations.size());
-  s.usable = summary.IsSolutionUsable() && summary.termination_type != ceres::NO_CONVERGENCE;
-  s.message = summary.BriefReport();
-
-  // Residuals and Jacobian at the optimum.
-  double final_cost = 0.0;
-  std::vector<double> res;
-  ceres::CRSMatrix jac;
-  bool evaluated = problem.Evaluate(ceres::Problem::EvaluateOptions(), &final_cost, &res, nullptr, &jac);
-  for (double v : jac.values) evaluated = evaluated && std::isfinite(v);  // no factorisation of NaN
-  for (double v : res) evaluated = evaluated && std::isfinite(v);
-  if (!evaluated) {
+  // The fit, through the shared fitting layer: one start, no bounds, numeric central differences
+  // (relative step 1e-4), the covariance from the Jacobian at the optimum (one more evaluation
+  // is one more simulation, so not ceres::Covariance's own).
+  identify::LeastSquaresProblem problem;
+  problem.names = pointers;
+  problem.log_parameter = ev.log_param;
+  problem.max_iterations = options.max_iterations;
+  problem.function_tolerance = options.function_tolerance;
+  problem.parameter_tolerance = options.parameter_tolerance;
+  problem.gradient_tolerance = 1e-12;
+  problem.covariance = identify::CovarianceMethod::normal_equations;
+  const int n_residuals = static_cast<int>(s.n);
+  problem.add_residuals = [&ev, p, n_residuals](ceres::Problem& pb, double* parameters_block) {
+    ceres::NumericDiffOptions nd;
+    nd.relative_step_size = 1e-4;
+    auto* cost = new ceres::DynamicNumericDiffCostFunction<CostFunctor, ceres::CENTRAL>(new CostFunctor{&ev},
+                                                                                          ceres::TAKE_OWNERSHIP, nd);
+    cost->AddParameterBlock(static_cast<int>(p));
+    cost->SetNumResiduals(n_residuals);
+    pb.AddResidualBlock(cost, nullptr, parameters_block);
+  };
+  const identify::LeastSquaresResult fit = identify::solve_multistart(problem, {x});
+  x = fit.internal;
+  static_cast<identify::FitOutcome&>(s) = fit;
+  s.statistics = fit.statistics;
+  // A converged fit is usable if the Jacobian at the optimum could be evaluated and JᵀJ inverted.
+  s.usable = fit.starts_converged > 0;
+  s.message = fit.report;
+  if (!fit.evaluated) {
     // No Jacobian (a neighbouring trial was infeasible): no standard errors, and the rmse comes
     // from the final run below. Both used to be reported as 0.
     s.usable = false;
@@ -287,39 +296,29 @@ CalibrationSummary calibrate(const nlohmann::json& document, const std::filesyst
     s.rmse_log10 = std::numeric_limits<double>::quiet_NaN();
     for (std::size_t i = 0; i < p; ++i) {
       auto& cp = s.parameters[i];
-      cp.value = cp.log_transformed ? std::exp(x[i]) : x[i];
-      if (x[i] == ev.start_internal[i]) cp.value = ev.start_value[i];
+      cp.value = x[i] == ev.start_internal[i] ? ev.start_value[i] : fit.parameters[i];
       cp.standard_error = std::numeric_limits<double>::quiet_NaN();
     }
   } else {
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(jac.num_rows, jac.num_cols);
-    for (int r = 0; r < jac.num_rows; ++r)
-      for (int k = jac.rows[r]; k < jac.rows[r + 1]; ++k) J(r, jac.cols[k]) = jac.values[k];
-    double ssr = 0.0;
-    for (double r : res) ssr += r * r;
-    s.rmse_log10 = std::sqrt(ssr / double(res.size()));
-    const double s2 = ssr / double(res.size() - p);
-    const Eigen::MatrixXd JtJ = J.transpose() * J;
-    Eigen::FullPivLU<Eigen::MatrixXd> lu(JtJ);
-    if (!lu.isInvertible()) {
+    s.rmse_log10 = fit.statistics.rmse;
+    if (!fit.statistics.covariance_available) {
       s.usable = false;
       s.message += "; JᵀJ is singular (parameters not identifiable from these measurements)";
     }
-    const Eigen::MatrixXd cov = lu.isInvertible() ? Eigen::MatrixXd(s2 * lu.inverse()) : Eigen::MatrixXd::Zero(p, p);
     for (std::size_t i = 0; i < p; ++i) {
       auto& cp = s.parameters[i];
-      cp.value = cp.log_transformed ? std::exp(x[i]) : x[i];
-      const double se = std::sqrt(std::max(0.0, cov(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i))));
-      cp.standard_error = cp.log_transformed ? cp.value * se : se;
+      cp.value = fit.parameters[i];
+      // A singular JᵀJ reports standard errors of 0, as calibrate always has (not null).
+      cp.standard_error = fit.statistics.covariance_available ? fit.statistics.parameters[i].standard_error : 0.0;
     }
   }
   // Final run with the fitted values: calculated rows and curves for the plot.
   bool ok = true;
-  const Project fp = project_for_measurements(ev.with(x.data()), directory, measured);
+  const Project fp = parameters.apply(ev.values(x.data()));
   s.calculated = run_at_measured(fp, measured, &ok, &s.curves);
   s.simulations = ev.simulations + 1;
   if (!ok) s.usable = false;
-  if (!evaluated && ok) {
+  if (!fit.evaluated && ok) {
     double ssr = 0.0;
     for (std::size_t i : ev.used) {
       const double r = std::log10(s.calculated[i].deflection_m) - std::log10(measured[i].deflection_m);

@@ -4,11 +4,15 @@
 // Residuals: r_i = log10(calculated_i) − log10(measured_i), one per measured row with a positive
 // deflection; the calculated value is the simulation's deflection at the row's repetitions
 // (interpolated linearly between the two hour boundaries around it), load and depth. Each
-// parameter is a JSON pointer into the project document (its value must be a number); a
-// positive start value is fitted as its natural logarithm (so it stays positive), others as is.
-// Minimiser: Ceres Levenberg–Marquardt on a DynamicNumericDiffCostFunction (central differences,
-// every residual evaluation one full simulation). Standard errors from the Jacobian at the
-// optimum: Cov = s²·(JᵀJ)⁻¹, s² = SSR/(n − p), mapped through exp() by the delta method.
+// parameter is a JSON pointer into the project document (its value must be a number, and one
+// of the real-valued fields of calibration_parameters.hpp); a positive start value is fitted as
+// its natural logarithm (so it stays positive), others as is. The project is parsed once; each
+// trial applies the values to a copy of the typed Project (ProjectParameters).
+// Minimiser: the shared fitting layer (identify/least_squares.hpp: Ceres Levenberg–Marquardt,
+// one start, no bounds) on a DynamicNumericDiffCostFunction (central differences, every residual
+// evaluation one full simulation). Standard errors from the Jacobian at the optimum
+// (CovarianceMethod::normal_equations): Cov = s²·(JᵀJ)⁻¹, s² = SSR/(n − p), mapped through exp()
+// by the delta method.
 // docs/calibration.md has the details.
 #pragma once
 
@@ -19,6 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "irme/identify/fit_statistics.hpp"
 #include "irme/simulate/hvs_simulation.hpp"
 
 namespace irme::simulate {
@@ -43,15 +48,19 @@ struct CalibratedParameter {
   bool log_transformed = false;
 };
 
-struct CalibrationSummary {
-  bool usable = false;
-  std::string message;
+// The outcome (usable, termination, message, iterations, starts) as every fit of the shared
+// fitting layer reports it; the message is Ceres's brief report and why the fit is not usable.
+struct CalibrationSummary : identify::FitOutcome {
   std::vector<CalibratedParameter> parameters;
   double rmse_log10 = 0.0;
   std::size_t n = 0;                        // residuals used
   std::size_t skipped = 0;                  // measured rows with deflection <= 0
-  int iterations = 0;
   int simulations = 0;
+  // n, p, ssr, rmse, residual standard error, the covariance of the parameters as reported
+  // (delta method for log-fitted ones) and their standard errors, in log10 of the deflection;
+  // r2 is not computed (0). Unavailable (covariance_available false) when the Jacobian at the
+  // optimum could not be evaluated or JᵀJ is singular.
+  identify::FitStatistics statistics;
   std::vector<DeflectionRow> calculated;    // at the measured rows, in their order (skipped ones too)
   std::vector<DeflectionRow> curves;        // regular records with the calibrated values, for plots
 };
