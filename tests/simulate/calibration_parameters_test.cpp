@@ -38,6 +38,11 @@ std::map<std::string, std::string> fields(const Project& p) {
     put(w + "thickness_m", l.thickness_m);
     put(w + "poisson", l.poisson);
     f[w + "asphalt.source"] = l.asphalt.source;
+    const auto& mc = l.asphalt.master_curve;
+    for (const auto& [k, x] : {std::pair{"delta", mc.delta}, {"alpha", mc.alpha}, {"beta", mc.beta}, {"gamma", mc.gamma},
+                               {"aT", mc.aT}, {"A", mc.A}, {"VTS", mc.VTS}})
+      put(w + "asphalt.master_curve." + k, x);
+    put(w + "asphalt.fatigue.A", l.asphalt.fatigue.A);
     put(w + "unbound.E0_Pa", l.unbound.E0_Pa);
     put(w + "unbound.stiffness_factor", l.unbound.stiffness_factor);
     put(w + "unbound.S_ref_Nmm", l.unbound.S_ref_Nmm);
@@ -171,10 +176,12 @@ void check_against_parser(const nlohmann::json& d, const std::vector<Case>& case
         continue;
       }
       ++accepted;
-      const Project typed = parameters.apply({v});
-      const auto tf = fields(typed);
+      std::optional<Project> typed;
+      EXPECT_NO_THROW(typed = parameters.apply({v}));
+      if (!typed) continue;
+      const auto tf = fields(*typed);
       EXPECT_EQ(tf, fields(*parsed));
-      EXPECT_TRUE(same_materials(typed, *parsed));
+      EXPECT_TRUE(same_materials(*typed, *parsed));
       // Exactly the intended field(s) changed, and something did.
       int changed = 0;
       for (const auto& [name, value] : tf) {
@@ -236,6 +243,15 @@ TEST(CalibrationParameters, WanderTableAndConstantTemperatures) {
                            {"/temperature", {25.0, 150.0, -300.0}, "temperature.constant_C"}});
   d["temperature"] = {{"constant_C", 20.0}};
   check_against_parser(d, {{"/temperature/constant_C", {-5.0, 101.0}, "temperature.constant_C"}});
+}
+
+TEST(CalibrationParameters, InlineMaterialValues) {
+  auto d = document();
+  d["layers"][0]["material"] = io::read_json_file(std::filesystem::path(IRME_SOURCE_DIR) / "data/materials/hvs-top-lift.json");
+  d["layers"][0]["material"]["master_curve"]["temperature_scale"] = "R";  // A is converted on reading
+  check_against_parser(d, {{"/layers/0/material/master_curve/delta", {2.0, 400.0}, "layers[0].asphalt"},
+                           {"/layers/0/material/master_curve/A", {9.7}, "layers[0].asphalt"},
+                           {"/layers/0/material/fatigue/A", {15.0, 0.0, -1.0}, "layers[0].asphalt"}});
 }
 
 TEST(CalibrationParameters, OtherValuesAreRefusedNamingWhatCanBeCalibrated) {

@@ -10,11 +10,13 @@
 #include "irme/core/ranges.hpp"
 #include "irme/io/csv.hpp"
 #include "irme/io/json_input.hpp"
+#include "irme/materials/material_file.hpp"
 
 namespace irme::simulate {
 
 const char* const kCalibratablePointers =
     "/shift_factor; "
+    "/layers/<i>/material/{master_curve, fatigue}/<key> (inline materials); "
     "/layers/<i>/{thickness, poisson, E0, stiffness_factor, S_ref, S_ref_Nmm, load_exponent, P_ref, min_factor}; "
     "/layers/<i>/interface_below/{shear_spring, k, points/<j>/0, points/<j>/1}; "
     "/traffic/{dual_spacing, tyre_pressure, speed, wander/half_width, wander/offsets/<j>, wander/shares/<j>}; "
@@ -69,7 +71,7 @@ ProjectParameters::ProjectParameters(const nlohmann::json& document, Project bas
   };
   for (const auto& pointer : pointers) {
     const auto t = tokens_of(pointer);
-    Target g{pointer, Field::shift_factor};
+    Target g{pointer, Field::shift_factor, 0, 0, {}};
     const auto key = [&](std::size_t n, std::initializer_list<std::pair<const char*, Field>> fields) {
       for (const auto& [name, f] : fields)
         if (t.size() == n && t[n - 1] == name) {
@@ -88,6 +90,16 @@ ProjectParameters::ProjectParameters(const nlohmann::json& document, Project bas
                    {"load_exponent", Field::load_exponent}, {"P_ref", Field::P_ref}, {"min_factor", Field::min_factor}});
       if (ok && base_.layers[g.index].kind != LayerKind::unbound && g.field != Field::thickness && g.field != Field::poisson)
         ok = false;
+      if (t.size() == 5 && t[2] == "material" && (t[3] == "master_curve" || t[3] == "fatigue") &&
+          base_.layers[g.index].kind == LayerKind::asphalt) {
+        const auto& m = document.at("layers").at(g.index).at("material");
+        if (m.is_object()) {
+          ok = true;
+          g.field = Field::material;
+          g.member = "/" + t[3] + "/" + t[4];
+          materials_[g.index] = m;
+        }
+      }
       if (t.size() >= 4 && t[2] == "interface_below") {
         const auto& spec = base_.layers[g.index].interface_below;
         if (spec.kind == InterfaceKind::spring) ok = key(4, {{"shear_spring", Field::spring_k}, {"k", Field::spring_k}});
@@ -151,6 +163,7 @@ Project ProjectParameters::apply(const std::vector<double>& values) const {
   bool rebuild_hours = false, renormalise = false, regenerate_wander = false, check_cycle = false, check_slip = false,
        check_anchor = false, check_table = false;
   double half_width = 0.0;
+  std::map<std::size_t, nlohmann::json> materials;  // the inline materials with trial values
   for (std::size_t i = 0; i < targets_.size(); ++i) {
     const Target& g = targets_[i];
     const std::string& w = g.pointer;
@@ -159,6 +172,11 @@ Project ProjectParameters::apply(const std::vector<double>& values) const {
     LayerSpec* layer = g.index < p.layers.size() ? &p.layers[g.index] : nullptr;
     switch (g.field) {
       case Field::shift_factor: p.shift_factor = positive(v, w); break;
+      case Field::material: {
+        auto it = materials.try_emplace(g.index, materials_.at(g.index)).first;
+        it->second[nlohmann::json::json_pointer(g.member)] = v;
+        break;
+      }
       case Field::thickness: layer->thickness_m = positive(v, w); break;
       case Field::poisson:
         if (!(v > 0.0 && v <= 0.5)) throw InputError(w, "must be in (0, 0.5], got " + io::format_number(v));
@@ -230,6 +248,11 @@ Project ProjectParameters::apply(const std::vector<double>& values) const {
     }
   }
   // The checks that involve more than one value, after all are set (as parsing sees them).
+  for (const auto& [i, object] : materials) {  // as parse_layer reads an inline material
+    const std::string mw = "/layers/" + std::to_string(i) + "/material";
+    const auto m = materials::material_from_json(object, mw);
+    p.layers[i].asphalt = {m.master_curve, materials::require_fatigue(m, mw), "inline"};
+  }
   if (check_table) {
     for (const auto& l : p.layers)
       for (std::size_t j = 1; j < l.interface_below.table.size(); ++j)

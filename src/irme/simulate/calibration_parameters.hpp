@@ -6,6 +6,9 @@
 // in SI units as a plain number. The pointers that can be calibrated are those of the real-valued
 // project fields (`kCalibratablePointers`, <i>/<j> any layer / phase / point index):
 //   /shift_factor
+//   /layers/<i>/material/master_curve/<key>, /layers/<i>/material/fatigue/<key> of an inline
+//     material (the material object is read again by the one material reader, material_from_json,
+//     so its checks and conversions apply; the rest of the project is not)
 //   /layers/<i>/thickness, /poisson, /E0, /stiffness_factor, /S_ref, /S_ref_Nmm, /load_exponent,
 //     /P_ref, /min_factor, /interface_below/shear_spring, /interface_below/k,
 //     /interface_below/points/<j>/0 (ESAL), /interface_below/points/<j>/1 (k)
@@ -21,6 +24,7 @@
 // or throws InputError when parsing would.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -53,7 +57,7 @@ class ProjectParameters {
 
  private:
   enum class Field {
-    shift_factor,
+    shift_factor, material,
     thickness, poisson, E0, stiffness_factor, S_ref, S_ref_Nmm, load_exponent, P_ref, min_factor,
     spring_k, slip_esal, slip_k,
     dual_spacing, tyre_pressure, traffic_speed, wander_half_width, wander_offset, wander_share,
@@ -67,6 +71,7 @@ class ProjectParameters {
     Field field;
     std::size_t index = 0;  // layer, phase, wander position
     std::size_t sub = 0;    // slip-table point
+    std::string member;     // material: the pointer inside the material object
   };
   struct Phase {
     double load_N, repetitions, rate;
@@ -75,6 +80,7 @@ class ProjectParameters {
   std::vector<Target> targets_;
   std::vector<Phase> phases_;         // /traffic/phases as read (when traffic is given as phases)
   std::vector<double> wander_shares_;  // /traffic/wander/shares as read, before normalising
+  std::map<std::size_t, nlohmann::json> materials_;  // layer -> its inline material object
   std::vector<double> document_depths_m_;
   std::vector<double> measured_depths_m_;
   double max_measured_repetitions_ = 0.0;
