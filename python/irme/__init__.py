@@ -270,9 +270,11 @@ def calibrate(project, measured, *, parameters=("/shift_factor",), set=None, max
     depth_m, deflection_m. ``parameters``: JSON pointers of numeric project values.
 
     Returns a Result: usable, message, parameters ({pointer: {value, standard_error, initial,
-    log_transformed}}), rmse_log10, n, iterations, simulations, calculated (at the measured
-    rows), curves (regular records with the calibrated values), summary (calibration.json),
-    inputs, files. Raises FitError if not usable (unless check=False).
+    log_transformed}}), rmse_log10, n, iterations, simulations, termination, statistics (as
+    the lab fits': covariance, standard errors, n, p, ssr, rmse, residual_standard_error, in
+    log10 of the deflection), calculated (at the measured rows), curves (regular records with the
+    calibrated values), summary (calibration.json), inputs, files. Raises FitError if not usable
+    (unless check=False).
     """
     if not _is_path(measured):
         if _pd is not None and isinstance(measured, _pd.DataFrame):

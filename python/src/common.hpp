@@ -10,6 +10,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "irme/identify/fit_statistics.hpp"
 #include "irme/simulate/run_project.hpp"
 
 namespace irme::python {
@@ -26,6 +27,9 @@ py::object from_json(const nlohmann::ordered_json& value);
 py::dict table_to_dict(const simulate::Table& table);
 // A std::vector<double> as a 1-D NumPy array (copied).
 py::array_t<double> to_array(const std::vector<double>& v);
+// The statistics of a fit of the shared fitting layer (parameter_names, parameters,
+// standard_errors, covariance, n, p, ssr, rmse, residual_standard_error, r2, ...).
+py::dict statistics(const identify::FitStatistics& s);
 
 void bind_response(py::module_& m);
 void bind_materials(py::module_& m);

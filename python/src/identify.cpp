@@ -40,7 +40,8 @@ id::LabCsvOptions lab_options(const std::map<std::string, std::string>& columns,
   return o;
 }
 
-// The common statistics of a fit as Python values.
+}  // namespace
+
 py::dict statistics(const id::FitStatistics& s) {
   py::dict d;
   py::dict values, errors;
@@ -74,6 +75,8 @@ py::dict statistics(const id::FitStatistics& s) {
   d["r2"] = s.r2;
   return d;
 }
+
+namespace {
 
 void outcome(py::dict& d, const id::FitOutcome& o) {
   d["usable"] = o.usable;

@@ -160,6 +160,8 @@ void bind_simulate(py::module_& m) {
           d["skipped"] = s.skipped;
           d["iterations"] = s.iterations;
           d["simulations"] = s.simulations;
+          d["termination"] = s.termination;
+          d["statistics"] = statistics(s.statistics);  // the shared fitting layer's, in log10 of the deflection
           d["calculated"] = table_to_dict(run.calculated);
           d["curves"] = table_to_dict(run.curves);
           d["summary"] = from_json(run.json);

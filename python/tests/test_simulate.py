@@ -99,6 +99,12 @@ def test_calibrate_equals_the_cli(cli, tmp_path):
     assert phi["value"] == expected["parameters"]["/shift_factor"]["value"]
     assert phi["standard_error"] == expected["parameters"]["/shift_factor"]["standard_error"]
     assert r.rmse_log10 == expected["rmse_log10"] and r.n == expected["n"]
+    # the shared fitting layer's outcome and statistics, as the lab fits report them
+    assert r.termination == "CONVERGENCE"
+    st = r.statistics
+    assert st["standard_errors"]["/shift_factor"] == phi["standard_error"]
+    assert st["n"] == r.n and st["p"] == 1 and st["rmse"] == r.rmse_log10
+    assert st["covariance_available"] and np.sqrt(st["covariance"][0, 0]) == pytest.approx(phi["standard_error"], rel=1e-12)
     assert r.files["deflections.csv"] == (out / "deflections.csv").read_text()
     # measured rows as columns give the same fit
     cols = {k: [x[k] for x in rows] for k in rows[0]}

@@ -97,7 +97,9 @@ const irme::cli::CommandRegistrar registrar(60, [](CLI::App& app) {
   cmd->footer(
       "Minimises the sum of squared log10(calculated/measured) deflections over the measured rows\n"
       "(Ceres Levenberg-Marquardt, numeric derivatives; each evaluation is one full simulation).\n"
-      "Positive parameters are fitted as their logarithm. Calculated values are at each row's\n"
+      "Positive parameters are fitted as their logarithm. The project is parsed once; each trial\n"
+      "sets the values in the parsed project, with the project file's checks for those fields.\n"
+      "Calculated values are at each row's\n"
       "repetitions (interpolated between hour boundaries), load and depth, at the measurement speed,\n"
       "relative to the anchor. Method: docs/calibration.md.\n\n"
       "MEASURED.csv columns: repetitions,load_kN,station,depth_m,deflection_m (positive down; rows\n"
@@ -113,7 +115,8 @@ const irme::cli::CommandRegistrar registrar(60, [](CLI::App& app) {
   cmd->add_option("--measured", opts->measured, "Measured deflections (CSV)")->required();
   cmd->add_option("-o,--output", opts->output, "Output directory (created if missing)")->required();
   cmd->add_option("--parameter", opts->parameters,
-                  "JSON pointer of a numeric project value to fit (repeatable; default /shift_factor)")
+                  "JSON pointer of a real-valued project value to fit (repeatable; default /shift_factor; "
+                  "docs/calibration.md lists the values that can be fitted)")
       ->expected(1)
       ->take_all();
   cmd->add_option("--set", opts->sets, "Override a project value first: /json/pointer=value (repeatable)")

@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <tuple>
 
 #include <ceres/ceres.h>
@@ -243,21 +244,27 @@ CalibrationSummary calibrate(const nlohmann::json& document, const std::filesyst
   Project base = parse_project(document, directory);
   const std::vector<double> document_depths = base.measurements.depths_m;
   use_measured_rows(base, measured, options.measured_locations);
-  // Each parameter must take a real number where it is: the start written as the fit writes it
-  // (a double). "/measurements/record_every_hours" ran simulations before failing with "expected
-  // an integer, got 5.0"; now it is refused before the first one. (The document is parsed once
-  // more per parameter here, to name the project's own error; the fit itself never re-parses.)
-  for (std::size_t i = 0; i < p; ++i) {
-    nlohmann::json d = document;
-    d[nlohmann::json::json_pointer(pointers[i])] = ev.start_value[i];
-    try {
-      (void)project_for_measurements(d, directory, measured, options.measured_locations);
-    } catch (const InputError& e) {
-      throw InputError("--parameter", "\"" + pointers[i] + "\" cannot be calibrated: the project refuses a real "
-                                      "number there (" + e.what() + ")");
+  // The typed mapping of the parameters. Where it refuses one, a parameter the project takes
+  // only as an integer is named with the project's own error: the start written as the fit
+  // writes it (a double) is parsed. "/measurements/record_every_hours" ran simulations before
+  // failing with "expected an integer, got 5.0"; now it is refused before the first one.
+  std::optional<ProjectParameters> typed;
+  try {
+    typed.emplace(document, std::move(base), document_depths, measured, pointers);
+  } catch (const InputError&) {
+    for (std::size_t i = 0; i < p; ++i) {
+      nlohmann::json d = document;
+      d[nlohmann::json::json_pointer(pointers[i])] = ev.start_value[i];
+      try {
+        (void)project_for_measurements(d, directory, measured, options.measured_locations);
+      } catch (const InputError& e) {
+        throw InputError("--parameter", "\"" + pointers[i] + "\" cannot be calibrated: the project refuses a real "
+                                        "number there (" + e.what() + ")");
+      }
     }
+    throw;
   }
-  const ProjectParameters parameters(document, std::move(base), document_depths, measured, pointers);
+  const ProjectParameters& parameters = *typed;
   ev.parameters = &parameters;
 
   // The fit, through the shared fitting layer: one start, no bounds, numeric central differences
