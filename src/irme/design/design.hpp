@@ -83,6 +83,11 @@ struct Time {
   // A period's temperature: the mean over its hours on the middle day (CalME, default), or over
   // its hours on every day of the increment ("increment_mean": less sensitive to one day's weather).
   bool increment_mean_temperatures = false;
+  // {"classes": C} (1..8; 0 = not used): the increment's days ranked by the period's mean
+  // temperature at one third of the top asphalt layer and split into C classes of (nearly) equal
+  // numbers of consecutive-ranked days; each class is a sub-period at its days' mean temperatures
+  // with its share of the period's traffic (docs/design-simulation.md "Time").
+  int temperature_classes = 0;
 };
 
 struct Limits {

@@ -73,9 +73,18 @@ Time parse_time(const json& v, const std::string& where) {
   Time t;
   if (auto pt = v.find("period_temperatures"); pt != v.end()) {
     const std::string w = child_pointer(where, "period_temperatures");
-    const std::string s = io::string_field(v, "period_temperatures", where);
-    if (s == "increment_mean") t.increment_mean_temperatures = true;
-    else if (s != "middle_day") throw InputError(w, "expected \"middle_day\" or \"increment_mean\", got \"" + s + "\"");
+    if (pt->is_object()) {
+      check_keys(*pt, {"classes"}, w);
+      if (!pt->contains("classes")) throw InputError(child_pointer(w, "classes"), "missing required field");
+      t.temperature_classes = integer_field(*pt, "classes", w, 0, 1, 8);
+    } else {
+      if (!pt->is_string())
+        throw InputError(w, "expected \"middle_day\", \"increment_mean\" or {\"classes\": 1..8}, got " + pt->dump());
+      const std::string s = io::string_field(v, "period_temperatures", where);
+      if (s == "increment_mean") t.increment_mean_temperatures = true;
+      else if (s != "middle_day")
+        throw InputError(w, "expected \"middle_day\", \"increment_mean\" or {\"classes\": 1..8}, got \"" + s + "\"");
+    }
   }
   {
     const std::string w = child_pointer(where, "start_date");

@@ -133,7 +133,7 @@ std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const 
       const std::int64_t d0 = std::int64_t(inc) * p.time.increment_days;
       const std::int64_t d1 = std::min<std::int64_t>(d0 + p.time.increment_days, p.life_days());
       const std::int64_t mid = d0 + (d1 - d0) / 2;
-      if (p.time.increment_mean_temperatures) keep_days(d0, d1 + 1);
+      if (p.time.increment_mean_temperatures || p.time.temperature_classes > 0) keep_days(d0, d1 + 1);
       else keep_days(mid, mid + 2);
     }
     auto history = std::make_shared<const climate::TemperatureHistory>(
@@ -332,6 +332,8 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
   committed.delta_m.assign(unbound_ruts.size(), 0.0);
 
   const std::size_t NI = p.increments();
+  // Temperature classes per period: 0 = the middle day; "increment_mean" = one class of all the days.
+  const int n_classes = p.time.temperature_classes > 0 ? p.time.temperature_classes : (p.time.increment_mean_temperatures ? 1 : 0);
   const std::int64_t start_day = days_from_civil(p.time.start);
   std::vector<std::vector<double>> strains(R), logs(R);
   std::vector<double> E(n), Ei(n), T(n), k(n - 1), bond(n - 1), T_sub(sublayers.size());
@@ -400,7 +402,8 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     rec.aging_factor.assign(n, 1.0);
     for (std::size_t a = 0; a < A; ++a) rec.aging_factor[a] = aging[a].active() ? aging[a].factor(cur.age_months) : 1.0;
   };
-  // One period of the increment's representative day, from the state at the period's start.
+  // One period of the increment: its temperature classes in turn (one class: the representative
+  // day, or every day of the increment), each from the state at its start.
   steps.advance = [&](std::int64_t inc_, int per_, State& trial, Record& r) {
     const auto inc = static_cast<std::size_t>(inc_);
     const auto per = static_cast<std::size_t>(per_);
@@ -409,201 +412,258 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     const int doy = cur.doy;
     const double inc_trucks = cur.trucks;
     const auto& q = periods[per];
-    const std::int64_t day = mid + (q.start_hour < first_start ? 1 : 0);
-    const auto where = [&](const std::string& what) { return period_where(inc_, per_) + ": " + what; };
-    const std::int64_t day_first = p.time.increment_mean_temperatures ? d0 + (day - mid) : day;
-    const std::int64_t day_last = p.time.increment_mean_temperatures ? d1 - 1 + (day - mid) : day;
-    const auto period_mean = [&](double z) {
-      double s = 0.0;
-      for (std::int64_t dd = day_first; dd <= day_last; ++dd)
-        for (int j = 0; j < q.hours; ++j) {
-          const int clock = q.start_hour + j;
-          const std::int64_t hr = (dd + clock / 24) * 24 + clock % 24;
-          if (hr >= temps->hours())
-            throw InputError("/temperature", fmt::format("the temperatures end at hour {}, the run needs hour {}", temps->hours() - 1, hr));
-          s += temps->at(hr, z);
-        }
-      return s / double(q.hours * (day_last - day_first + 1));
+    const std::int64_t shift = q.start_hour < first_start ? 1 : 0;  // a period after midnight: the next calendar day
+    const auto hour_of = [&](std::int64_t dd, int j) {  // run hour of the period's hour j on day dd
+      const int clock = q.start_hour + j;
+      const std::int64_t hr = (dd + clock / 24) * 24 + clock % 24;
+      if (hr >= temps->hours())
+        throw InputError("/temperature", fmt::format("the temperatures end at hour {}, the run needs hour {}", temps->hours() - 1, hr));
+      return hr;
     };
-    const State& s = trial;  // the state at the start of the period
+    // The classes' days, each class in day order: the representative day; every day of the
+    // increment; or the days ranked by the period's mean temperature at one third of the top
+    // asphalt layer (ties by day) and cut into C runs of ⌊c·N/C⌋ … ⌊(c+1)·N/C⌋ − 1, coldest first.
+    std::vector<std::vector<std::int64_t>> class_days;
+    if (n_classes == 0) {
+      class_days.push_back({mid + shift});
+    } else {
+      std::vector<std::int64_t> days;
+      for (std::int64_t dd = d0; dd < d1; ++dd) days.push_back(dd + shift);
+      if (n_classes == 1) {
+        class_days.push_back(days);
+      } else {
+        const std::size_t N = days.size(), C = std::min(static_cast<std::size_t>(n_classes), N);
+        std::vector<double> t_ref(N);
+        for (std::size_t i = 0; i < N; ++i) {
+          double s = 0.0;
+          for (int j = 0; j < q.hours; ++j) s += temps->at(hour_of(days[i], j), z_third[0]);
+          t_ref[i] = s / double(q.hours);
+        }
+        std::vector<std::size_t> order(N);
+        for (std::size_t i = 0; i < N; ++i) order[i] = i;
+        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return t_ref[a] < t_ref[b] || (t_ref[a] == t_ref[b] && a < b); });
+        for (std::size_t c = 0; c < C; ++c) {
+          std::vector<std::int64_t> cd;
+          for (std::size_t i = c * N / C; i < (c + 1) * N / C; ++i) cd.push_back(days[order[i]]);
+          std::sort(cd.begin(), cd.end());
+          class_days.push_back(std::move(cd));
+        }
+      }
+    }
+    const double days_total = n_classes == 0 ? 1.0 : double(d1 - d0);
+    // The period's record: damage and rut increments summed over the classes; temperatures,
+    // moduli and critical strains their traffic-weighted means (weights = the classes' days).
     PeriodRecord prec;
     prec.increment = inc + 1;
     prec.period = per + 1;
     prec.trucks = inc_trucks * period_truck_share[per];
-    prec.temperature_C.assign(n, kNaN);
-    // Asphalt moduli: master curve at the period temperature and loading time, damage, aging.
-    for (std::size_t a = 0; a < A; ++a) {
-      T[a] = period_mean(z_third[a]);
-      const double lt = materials::pavement_loading_time_s(z_third[a], tr.speed_m_per_s);
-      const auto& mc = layers[a].spec.asphalt.master_curve;
-      const double f = layers[a].modulus_factor * rec.aging_factor[a];
-      Ei[a] = f * mc.modulus_MPa(T[a], lt, 0.0);
-      E[a] = f * mc.modulus_MPa(T[a], lt, s.damage[a]);
-      prec.temperature_C[a] = T[a];
-    }
-    for (std::size_t j = 0; j < sublayers.size(); ++j) T_sub[j] = period_mean(sublayers[j].z_mid_m);
-    const double day_trucks = inc_trucks;  // trucks of the increment; the period takes its shares
-    double esal = 0.0;  // the period's ESAL (traffic does not depend on the state)
-    for (std::size_t g = 0; g < G; ++g)
-      for (std::size_t b = 0; b < tr.groups[g].brackets.size(); ++b)
-        esal += day_trucks * passes[per][g] * tr.groups[g].brackets[b].share * esal_pass[g][b];
-    const double esal_k = p.numerics.interface_esal_at_middle ? s.esal + 0.5 * esal : s.esal;
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-      k[i] = materials::interface_k(layers[i].spec.interface_below, esal_k);
-      bond[i] = materials::bond_degree(k[i], set.full_slip_Pa_per_m, set.full_bond_Pa_per_m);
-    }
-    // Unbound moduli top down at dual-wheel load P (= 2 × tyre load) × the seasonal factor.
-    const auto unbound = [&](double P_dual) {
-      for (std::size_t i = A; i < n; ++i) {
-        const double S = materials::bending_stiffness_Nmm(h, E, bond, i);
-        E[i] = materials::unbound_modulus_MPa(layers[i].spec.unbound, S, P_dual) * materials::seasonal_factor(layers[i].seasonal, doy);
-        Ei[i] = E[i];
-        if (!std::isfinite(E[i]) || !(E[i] > 0.0))
-          throw engine::StepFailure(fmt::format("the modulus of layer \"{}\" is {} MPa", layers[i].spec.name, E[i]));
-      }
-    };
-    unbound(40e3);
-    prec.modulus_MPa = E;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!std::isfinite(E[i]) || !(E[i] > 0.0))
-        throw engine::StepFailure(fmt::format("the modulus of layer \"{}\" is {} MPa", layers[i].spec.name, E[i]));
-      rec.E_min_MPa[i] = std::min(rec.E_min_MPa[i], E[i]);
-      rec.E_max_MPa[i] = std::max(rec.E_max_MPa[i], E[i]);
-    }
-    const std::vector<double> E_unbound_40 = E;
-    for (std::size_t r = 0; r < R; ++r) {
-      unbound(2.0 * refs[r]);
-      const auto st = structure_of(E, k);
-      if (responders.size() <= r) {
-        try {
-          responders.push_back(std::make_unique<engine::GroupResponder>(st, stations, geometry, offsets, refs[r], tr.geometry.tyre_pressure_Pa,
-                                                                        p.numerics.kernel_order));
-        } catch (const InputError& e) {
-          throw InputError(e.where(), std::string("in the strain model of the design run, computed from the project: ") + e.message());
-        }
-      }
-      try {
-        responders[r]->solve(st, strains[r]);
-      } catch (const InputError& e) {
-        throw InputError(e.where(), where(std::string("the structure computed from the project: ") + e.message()));
-      }
-      ++result.solves;
-      logs[r].resize(strains[r].size());
-      for (std::size_t i = 0; i < strains[r].size(); ++i) logs[r][i] = strains[r][i] > 0.0 ? std::log(strains[r][i]) : -inf;
-    }
-    prec.critical_microstrain.assign(n, std::vector<double>(G, kNaN));
+    prec.temperature_C.assign(n, 0.0);
+    prec.modulus_MPa.assign(n, 0.0);
+    prec.critical_microstrain.assign(n, std::vector<double>(G, 0.0));
     prec.damage_increment.assign(n, 0.0);
     prec.rut_increment_m.assign(n, 0.0);
+    double f_sum = 0.0;
+    for (std::size_t c = 0; c < class_days.size(); ++c) {
+      const auto& cdays = class_days[c];
+      const double wc = n_classes == 0 ? 1.0 : double(cdays.size()) / days_total;  // the class's share of the period's traffic
+      const auto where = [&](const std::string& what) {
+        return period_where(inc_, per_) + (class_days.size() > 1 ? fmt::format(", temperature class {}", c + 1) : std::string()) + ": " + what;
+      };
+      const auto period_mean = [&](double z) {
+        double s = 0.0;
+        for (const std::int64_t dd : cdays)
+          for (int j = 0; j < q.hours; ++j) s += temps->at(hour_of(dd, j), z);
+        return s / double(q.hours * static_cast<std::int64_t>(cdays.size()));
+      };
+      PeriodRecord cp;  // the class
+      const State& s = trial;  // the state at the start of the class
+      cp.temperature_C.assign(n, kNaN);
+      // Asphalt moduli: master curve at the period temperature and loading time, damage, aging.
+      for (std::size_t a = 0; a < A; ++a) {
+        T[a] = period_mean(z_third[a]);
+        const double lt = materials::pavement_loading_time_s(z_third[a], tr.speed_m_per_s);
+        const auto& mc = layers[a].spec.asphalt.master_curve;
+        const double f = layers[a].modulus_factor * rec.aging_factor[a];
+        Ei[a] = f * mc.modulus_MPa(T[a], lt, 0.0);
+        E[a] = f * mc.modulus_MPa(T[a], lt, s.damage[a]);
+        cp.temperature_C[a] = T[a];
+      }
+      for (std::size_t j = 0; j < sublayers.size(); ++j) T_sub[j] = period_mean(sublayers[j].z_mid_m);
+      const double day_trucks = inc_trucks * wc;  // the class's trucks of the increment; the period takes its shares
+      double esal = 0.0;  // the class's ESAL (traffic does not depend on the state)
+      for (std::size_t g = 0; g < G; ++g)
+        for (std::size_t b = 0; b < tr.groups[g].brackets.size(); ++b)
+          esal += day_trucks * passes[per][g] * tr.groups[g].brackets[b].share * esal_pass[g][b];
+      const double esal_k = p.numerics.interface_esal_at_middle ? s.esal + 0.5 * esal : s.esal;
+      for (std::size_t i = 0; i + 1 < n; ++i) {
+        k[i] = materials::interface_k(layers[i].spec.interface_below, esal_k);
+        bond[i] = materials::bond_degree(k[i], set.full_slip_Pa_per_m, set.full_bond_Pa_per_m);
+      }
+      // Unbound moduli top down at dual-wheel load P (= 2 × tyre load) × the seasonal factor.
+      const auto unbound = [&](double P_dual) {
+        for (std::size_t i = A; i < n; ++i) {
+          const double S = materials::bending_stiffness_Nmm(h, E, bond, i);
+          E[i] = materials::unbound_modulus_MPa(layers[i].spec.unbound, S, P_dual) * materials::seasonal_factor(layers[i].seasonal, doy);
+          Ei[i] = E[i];
+          if (!std::isfinite(E[i]) || !(E[i] > 0.0))
+            throw engine::StepFailure(fmt::format("the modulus of layer \"{}\" is {} MPa", layers[i].spec.name, E[i]));
+        }
+      };
+      unbound(40e3);
+      cp.modulus_MPa = E;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!std::isfinite(E[i]) || !(E[i] > 0.0))
+          throw engine::StepFailure(fmt::format("the modulus of layer \"{}\" is {} MPa", layers[i].spec.name, E[i]));
+        rec.E_min_MPa[i] = std::min(rec.E_min_MPa[i], E[i]);
+        rec.E_max_MPa[i] = std::max(rec.E_max_MPa[i], E[i]);
+      }
+      const std::vector<double> E_unbound_40 = E;
+      for (std::size_t r = 0; r < R; ++r) {
+        unbound(2.0 * refs[r]);
+        const auto st = structure_of(E, k);
+        if (responders.size() <= r) {
+          try {
+            responders.push_back(std::make_unique<engine::GroupResponder>(st, stations, geometry, offsets, refs[r], tr.geometry.tyre_pressure_Pa,
+                                                                          p.numerics.kernel_order));
+          } catch (const InputError& e) {
+            throw InputError(e.where(), std::string("in the strain model of the design run, computed from the project: ") + e.message());
+          }
+        }
+        try {
+          responders[r]->solve(st, strains[r]);
+        } catch (const InputError& e) {
+          throw InputError(e.where(), where(std::string("the structure computed from the project: ") + e.message()));
+        }
+        ++result.solves;
+        logs[r].resize(strains[r].size());
+        for (std::size_t i = 0; i < strains[r].size(); ++i) logs[r][i] = strains[r][i] > 0.0 ? std::log(strains[r][i]) : -inf;
+      }
+      cp.critical_microstrain.assign(n, std::vector<double>(G, kNaN));
+      cp.damage_increment.assign(n, 0.0);
+      cp.rut_increment_m.assign(n, 0.0);
 
-    // Fatigue (time hardening): each asphalt layer driven by the bottom of its bonded asphalt
-    // group; the period's loads as equivalent loads at the reference strain (exact: MNp ∝ ε^β).
-    for (std::size_t a = 0; a < A; ++a) {
-      std::size_t gb = a;
-      while (gb + 1 < A && !(k[gb] < set.slipped_below_Pa_per_m)) ++gb;
-      const auto& fat = layers[a].spec.asphalt.fatigue;
-      const double log_ref = std::log(fat.strain_ref_microstrain), log_floor = std::log(set.strain_floor_microstrain);
-      const std::size_t st = fatigue_station[gb];
-      double dMN_eq = 0.0;
-      for (std::size_t g = 0; g < G; ++g) {
-        const auto& grp = tr.groups[g];
-        const std::size_t apps = geometry[g].application_x_m.size();
-        double crit = -inf;
-        for (std::size_t b = 0; b < grp.brackets.size(); ++b) {
-          const double nb = day_trucks * passes[per][g] * grp.brackets[b].share * 1e-6;
-          if (!(nb > 0.0)) continue;
-          for (std::size_t w = 0; w < W; ++w) {
-            double sum = 0.0;
-            for (std::size_t ap = 0; ap < apps; ++ap) {
-              const double le = std::max(log_strain(g, b, responders[0]->index(st, g, w, ap)), log_floor);
-              crit = std::max(crit, le);
-              sum += std::exp(-fat.beta * (le - log_ref));
+      // Fatigue (time hardening): each asphalt layer driven by the bottom of its bonded asphalt
+      // group; the period's loads as equivalent loads at the reference strain (exact: MNp ∝ ε^β).
+      for (std::size_t a = 0; a < A; ++a) {
+        std::size_t gb = a;
+        while (gb + 1 < A && !(k[gb] < set.slipped_below_Pa_per_m)) ++gb;
+        const auto& fat = layers[a].spec.asphalt.fatigue;
+        const double log_ref = std::log(fat.strain_ref_microstrain), log_floor = std::log(set.strain_floor_microstrain);
+        const std::size_t st = fatigue_station[gb];
+        double dMN_eq = 0.0;
+        for (std::size_t g = 0; g < G; ++g) {
+          const auto& grp = tr.groups[g];
+          const std::size_t apps = geometry[g].application_x_m.size();
+          double crit = -inf;
+          for (std::size_t b = 0; b < grp.brackets.size(); ++b) {
+            const double nb = day_trucks * passes[per][g] * grp.brackets[b].share * 1e-6;
+            if (!(nb > 0.0)) continue;
+            for (std::size_t w = 0; w < W; ++w) {
+              double sum = 0.0;
+              for (std::size_t ap = 0; ap < apps; ++ap) {
+                const double le = std::max(log_strain(g, b, responders[0]->index(st, g, w, ap)), log_floor);
+                crit = std::max(crit, le);
+                sum += std::exp(-fat.beta * (le - log_ref));
+              }
+              dMN_eq += nb * wander[w].weight * sum;
             }
-            dMN_eq += nb * wander[w].weight * sum;
+          }
+          cp.critical_microstrain[a][g] = std::exp(crit);
+        }
+        const double w1 = materials::damage_after_block(fat, s.damage[a], dMN_eq, fat.strain_ref_microstrain, E[a], Ei[a], T[a],
+                                                        p.shift_factor, set.max_damage);
+        cp.damage_increment[a] = w1 - s.damage[a];
+        trial.damage[a] = w1;
+      }
+      // Asphalt rutting (MEPDG, strain hardening): ε_p^(1/k) is additive over loads, so the
+      // period's loads are equivalent repetitions at the reference strain.
+      for (std::size_t j = 0; j < sublayers.size(); ++j) {
+        const auto& sl = sublayers[j];
+        const auto& law = *layers[sl.layer].asphalt_rutting;
+        const double inv_k = 1.0 / materials::mepdg_asphalt_exponent(law);
+        const double log_ref = std::log(kRutReferenceStrain * 1e6);
+        double N_eq = 0.0;
+        for (std::size_t g = 0; g < G; ++g) {
+          const auto& grp = tr.groups[g];
+          const std::size_t apps = geometry[g].application_x_m.size();
+          for (std::size_t b = 0; b < grp.brackets.size(); ++b) {
+            const double nb = day_trucks * passes[per][g] * grp.brackets[b].share;
+            if (!(nb > 0.0)) continue;
+            for (std::size_t w = 0; w < W; ++w) {
+              double sum = 0.0;
+              for (std::size_t ap = 0; ap < apps; ++ap) {
+                const double le = log_strain(g, b, responders[0]->index(sl.station, g, w, ap));
+                if (le > -inf) sum += std::exp(inv_k * (le - log_ref));
+              }
+              N_eq += nb * wander[w].weight * sum;
+            }
           }
         }
-        prec.critical_microstrain[a][g] = std::exp(crit);
+        const double e1 = materials::mepdg_asphalt_plastic_strain_after(law, sl.kz, kRutReferenceStrain, T_sub[j], s.eps_p[j], N_eq);
+        trial.eps_p[j] = e1;
+        cp.rut_increment_m[sl.layer] += (e1 - s.eps_p[j]) * sl.thickness_m;
       }
-      const double w1 = materials::damage_after_block(fat, s.damage[a], dMN_eq, fat.strain_ref_microstrain, E[a], Ei[a], T[a],
-                                                      p.shift_factor, set.max_damage);
-      prec.damage_increment[a] = w1 - s.damage[a];
-      trial.damage[a] = w1;
-    }
-    // Asphalt rutting (MEPDG, strain hardening): ε_p^(1/k) is additive over loads, so the
-    // period's loads are equivalent repetitions at the reference strain.
-    for (std::size_t j = 0; j < sublayers.size(); ++j) {
-      const auto& sl = sublayers[j];
-      const auto& law = *layers[sl.layer].asphalt_rutting;
-      const double inv_k = 1.0 / materials::mepdg_asphalt_exponent(law);
-      const double log_ref = std::log(kRutReferenceStrain * 1e6);
-      double N_eq = 0.0;
-      for (std::size_t g = 0; g < G; ++g) {
-        const auto& grp = tr.groups[g];
-        const std::size_t apps = geometry[g].application_x_m.size();
-        for (std::size_t b = 0; b < grp.brackets.size(); ++b) {
-          const double nb = day_trucks * passes[per][g] * grp.brackets[b].share;
-          if (!(nb > 0.0)) continue;
-          for (std::size_t w = 0; w < W; ++w) {
-            double sum = 0.0;
-            for (std::size_t ap = 0; ap < apps; ++ap) {
-              const double le = log_strain(g, b, responders[0]->index(sl.station, g, w, ap));
-              if (le > -inf) sum += std::exp(inv_k * (le - log_ref));
-            }
-            N_eq += nb * wander[w].weight * sum;
+      // Unbound rutting (Tseng–Lytton, strain hardening): the period's loads as one block at their
+      // repetition-weighted mean resilient strain.
+      for (std::size_t j = 0; j < unbound_ruts.size(); ++j) {
+        const auto& u = unbound_ruts[j];
+        const auto& law = *layers[u.layer].unbound_rutting;
+        double nsum = 0.0, e_top = 0.0, e_2 = 0.0;
+        for (std::size_t g = 0; g < G; ++g) {
+          const auto& grp = tr.groups[g];
+          const std::size_t apps = geometry[g].application_x_m.size();
+          double crit = -inf;
+          for (std::size_t b = 0; b < grp.brackets.size(); ++b) {
+            const double nb = day_trucks * passes[per][g] * grp.brackets[b].share;
+            if (!(nb > 0.0)) continue;
+            for (std::size_t w = 0; w < W; ++w)
+              for (std::size_t ap = 0; ap < apps; ++ap) {
+                const double nw = nb * wander[w].weight;
+                const double e = strain(g, b, responders[0]->index(u.station_top, g, w, ap));
+                crit = std::max(crit, e);
+                e_top += nw * std::max(e, 0.0) * 1e-6;
+                if (u.subgrade) e_2 += nw * std::max(strain(g, b, responders[0]->index(u.station_second, g, w, ap)), 0.0) * 1e-6;
+                nsum += nw;
+              }
           }
+          cp.critical_microstrain[u.layer][g] = crit;
         }
+        if (!(nsum > 0.0)) continue;
+        const auto coef = materials::tseng_lytton_coefficients(law, E_unbound_40[u.layer] * 1e6);
+        const double asym = u.subgrade ? materials::subgrade_rut_asymptote_m(law, coef, e_top / nsum, e_2 / nsum)
+                                       : materials::granular_rut_asymptote_m(law, coef, e_top / nsum, h[u.layer]);
+        const double d1 = materials::tseng_lytton_rut_after(asym, coef, s.delta_m[j], nsum);
+        trial.delta_m[j] = d1;
+        cp.rut_increment_m[u.layer] += d1 - s.delta_m[j];
       }
-      const double e1 = materials::mepdg_asphalt_plastic_strain_after(law, sl.kz, kRutReferenceStrain, T_sub[j], s.eps_p[j], N_eq);
-      trial.eps_p[j] = e1;
-      prec.rut_increment_m[sl.layer] += (e1 - s.eps_p[j]) * sl.thickness_m;
-    }
-    // Unbound rutting (Tseng–Lytton, strain hardening): the period's loads as one block at their
-    // repetition-weighted mean resilient strain.
-    for (std::size_t j = 0; j < unbound_ruts.size(); ++j) {
-      const auto& u = unbound_ruts[j];
-      const auto& law = *layers[u.layer].unbound_rutting;
-      double nsum = 0.0, e_top = 0.0, e_2 = 0.0;
-      for (std::size_t g = 0; g < G; ++g) {
-        const auto& grp = tr.groups[g];
-        const std::size_t apps = geometry[g].application_x_m.size();
-        double crit = -inf;
-        for (std::size_t b = 0; b < grp.brackets.size(); ++b) {
-          const double nb = day_trucks * passes[per][g] * grp.brackets[b].share;
-          if (!(nb > 0.0)) continue;
-          for (std::size_t w = 0; w < W; ++w)
-            for (std::size_t ap = 0; ap < apps; ++ap) {
-              const double nw = nb * wander[w].weight;
-              const double e = strain(g, b, responders[0]->index(u.station_top, g, w, ap));
-              crit = std::max(crit, e);
-              e_top += nw * std::max(e, 0.0) * 1e-6;
-              if (u.subgrade) e_2 += nw * std::max(strain(g, b, responders[0]->index(u.station_second, g, w, ap)), 0.0) * 1e-6;
-              nsum += nw;
-            }
-        }
-        prec.critical_microstrain[u.layer][g] = crit;
+      trial.esal += esal;
+      // Checks; the class's result is the next class's (period's) start.
+      for (std::size_t i = 0; i < n; ++i)
+        if (!std::isfinite(trial.damage[i]) || trial.damage[i] < 0.0)
+          throw engine::StepFailure(fmt::format("the damage of layer \"{}\" is {}", layers[i].spec.name, trial.damage[i]));
+      for (std::size_t j = 0; j < sublayers.size(); ++j)
+        if (!std::isfinite(trial.eps_p[j]))
+          throw engine::StepFailure(fmt::format("the permanent strain of layer \"{}\" at depth {} m is {}",
+                                                layers[sublayers[j].layer].spec.name, sublayers[j].z_mid_m, trial.eps_p[j]));
+      for (std::size_t j = 0; j < unbound_ruts.size(); ++j)
+        if (!std::isfinite(trial.delta_m[j]))
+          throw engine::StepFailure(fmt::format("the permanent deformation of layer \"{}\" is {}",
+                                                layers[unbound_ruts[j].layer].spec.name, trial.delta_m[j]));
+      f_sum += wc;
+      for (std::size_t i = 0; i < n; ++i) {
+        prec.temperature_C[i] += wc * cp.temperature_C[i];
+        prec.modulus_MPa[i] += wc * cp.modulus_MPa[i];
+        for (std::size_t g = 0; g < G; ++g) prec.critical_microstrain[i][g] += wc * cp.critical_microstrain[i][g];
+        prec.damage_increment[i] += cp.damage_increment[i];
+        prec.rut_increment_m[i] += cp.rut_increment_m[i];
       }
-      if (!(nsum > 0.0)) continue;
-      const auto coef = materials::tseng_lytton_coefficients(law, E_unbound_40[u.layer] * 1e6);
-      const double asym = u.subgrade ? materials::subgrade_rut_asymptote_m(law, coef, e_top / nsum, e_2 / nsum)
-                                     : materials::granular_rut_asymptote_m(law, coef, e_top / nsum, h[u.layer]);
-      const double d1 = materials::tseng_lytton_rut_after(asym, coef, s.delta_m[j], nsum);
-      trial.delta_m[j] = d1;
-      prec.rut_increment_m[u.layer] += d1 - s.delta_m[j];
     }
-    const double trucks = prec.trucks;
-    trial.trucks += trucks;
-    trial.esal += esal;
-    // Checks; the period's result is the next period's start.
-    for (std::size_t i = 0; i < n; ++i)
-      if (!std::isfinite(trial.damage[i]) || trial.damage[i] < 0.0)
-        throw engine::StepFailure(fmt::format("the damage of layer \"{}\" is {}", layers[i].spec.name, trial.damage[i]));
-    for (std::size_t j = 0; j < sublayers.size(); ++j)
-      if (!std::isfinite(trial.eps_p[j]))
-        throw engine::StepFailure(fmt::format("the permanent strain of layer \"{}\" at depth {} m is {}",
-                                              layers[sublayers[j].layer].spec.name, sublayers[j].z_mid_m, trial.eps_p[j]));
-    for (std::size_t j = 0; j < unbound_ruts.size(); ++j)
-      if (!std::isfinite(trial.delta_m[j]))
-        throw engine::StepFailure(fmt::format("the permanent deformation of layer \"{}\" is {}",
-                                              layers[unbound_ruts[j].layer].spec.name, trial.delta_m[j]));
+    for (std::size_t i = 0; i < n; ++i) {
+      prec.temperature_C[i] /= f_sum;
+      prec.modulus_MPa[i] /= f_sum;
+      for (std::size_t g = 0; g < G; ++g) prec.critical_microstrain[i][g] /= f_sum;
+    }
+    trial.trucks += prec.trucks;
     if (!std::isfinite(trial.esal) || !std::isfinite(trial.trucks)) throw engine::StepFailure("the traffic is not finite");
     r.periods.push_back(std::move(prec));
   };
