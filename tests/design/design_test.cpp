@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "irme/core/error.hpp"
 #include "irme/design/design.hpp"
 #include "irme/engine/temperatures.hpp"
 #include "irme/simulate/hvs_simulation.hpp"
@@ -206,6 +207,60 @@ TEST(DesignIncrements, HalvingTheIncrementChangesTheResultsByLessThanOnePercent)
   // docs/design-simulation.md.
   EXPECT_LT(rel(x.pwc_percent, y.pwc_percent), 0.01);
   EXPECT_LT(rel(x.rut_total_m, y.rut_total_m), 0.01);
+}
+
+// Temperature classes ("period_temperatures": {"classes": C}) on the Sacramento example's first 2
+// years (TMY3 weather) against the converged reference of one-day increments (every day of the
+// life evaluated, where every rule gives the same run): more classes represent the distribution
+// of the increment's temperatures better, so the 30-day run's rut (driven by the hottest days,
+// averaged away by one class) approaches the reference monotonically, and the top layer's damage
+// and PWC are nearer with 2, 4 or 8 classes than with one. One class is "increment_mean" exactly.
+TEST(DesignTemperatureClasses, MoreClassesApproachTheOneDayIncrementReference) {
+  DesignProject p = irme::design::read_design_project(std::filesystem::path(IRME_SOURCE_DIR) / "examples/design-sacramento/project.json");
+  p.time.design_life_years = 2.0;
+  irme::design::DesignRunOptions o;
+  p.time.increment_mean_temperatures = true;  // keeps every day's hours of the climate history
+  o.temperatures = irme::design::precompute_temperatures(p);
+  const auto mean = irme::design::run_design(p, o);
+  p.time.increment_mean_temperatures = false;
+  p.time.increment_days = 1;
+  const auto ref = irme::design::run_design(p, o);
+  ASSERT_TRUE(mean.usable && ref.usable);
+  const auto& R = ref.increments.back();
+  p.time.increment_days = 30;
+  std::vector<irme::design::IncrementRecord> runs;
+  for (int c : {1, 2, 4, 8}) {
+    p.time.temperature_classes = c;
+    const auto r = irme::design::run_design(p, o);
+    ASSERT_TRUE(r.usable) << r.message;
+    runs.push_back(r.increments.back());
+    const auto& x = runs.back();
+    std::printf("classes %d vs 1-day increments: damage %+.2e %+.2e, PWC %+.2e, rut %+.2e\n", c, x.damage[0] / R.damage[0] - 1,
+                x.damage[1] / R.damage[1] - 1, x.pwc_percent / R.pwc_percent - 1, x.rut_total_m / R.rut_total_m - 1);
+  }
+  const auto& one = runs[0];
+  const auto& m = mean.increments.back();
+  EXPECT_EQ(one.damage, m.damage);  // one class is the increment mean, to the last digit
+  EXPECT_EQ(one.rut_total_m, m.rut_total_m);
+  for (std::size_t i = 1; i < runs.size(); ++i) {
+    EXPECT_LT(rel(runs[i].rut_total_m, R.rut_total_m), rel(runs[i - 1].rut_total_m, R.rut_total_m)) << i;
+    EXPECT_LT(rel(runs[i].damage[0], R.damage[0]), rel(one.damage[0], R.damage[0])) << i;
+    EXPECT_LT(rel(runs[i].pwc_percent, R.pwc_percent), rel(one.pwc_percent, R.pwc_percent)) << i;
+  }
+  EXPECT_GT(rel(one.rut_total_m, R.rut_total_m), 0.1);   // the effect is real: one class loses > 10 % of the rut
+  EXPECT_LT(rel(runs.back().rut_total_m, R.rut_total_m), 0.02);
+  EXPECT_LT(rel(runs.back().pwc_percent, R.pwc_percent), 0.02);
+}
+
+TEST(DesignTemperatureClasses, ClassesAreReadStrictly) {
+  json d = design_json(1.0, 30);
+  d["time"]["period_temperatures"] = {{"classes", 3}};
+  EXPECT_EQ(irme::design::parse_design_project(d, ".").time.temperature_classes, 3);
+  for (const json& bad : {json{{"classes", 0}}, json{{"classes", 9}}, json{{"classes", 2.5}}, json{{"classes", 2}, {"x", 1}},
+                          json::object(), json(3), json("weekly")}) {
+    d["time"]["period_temperatures"] = bad;
+    EXPECT_THROW(irme::design::parse_design_project(d, "."), irme::InputError) << bad.dump();
+  }
 }
 
 TEST(DesignTraffic, TrafficIndexGivesTheLifeEsal) {
