@@ -252,6 +252,38 @@ TEST(DesignTemperatureClasses, MoreClassesApproachTheOneDayIncrementReference) {
   EXPECT_LT(rel(runs.back().pwc_percent, R.pwc_percent), 0.02);
 }
 
+// Halving the increment (30 -> 15 days) on the example's first 2 years: with the middle day each
+// increment is one day of TMY3 weather and the final PWC moves by ~28 % (damage 6.5 %); with 4
+// temperature classes final damage, PWC and rut move by 0.2 %, 0.9 % and 0.9 %. The bound here is
+// 1.5 %: the 1 % is met on the 20-year example only from 8 classes, and within 1 % only by
+// a thin margin on other lives (docs/design-simulation.md "Checks").
+TEST(DesignTemperatureClasses, HalvingTheIncrementMovesTheExampleLittleWithFourClasses) {
+  DesignProject p = irme::design::read_design_project(std::filesystem::path(IRME_SOURCE_DIR) / "examples/design-sacramento/project.json");
+  p.time.design_life_years = 2.0;
+  irme::design::DesignRunOptions o;
+  p.time.increment_mean_temperatures = true;  // keeps every day's hours of the climate history
+  o.temperatures = irme::design::precompute_temperatures(p);
+  p.time.increment_mean_temperatures = false;
+  const auto halving = [&](int classes) {
+    p.time.temperature_classes = classes;
+    p.time.increment_days = 30;
+    const auto a = irme::design::run_design(p, o);
+    p.time.increment_days = 15;
+    const auto b = irme::design::run_design(p, o);
+    EXPECT_TRUE(a.usable && b.usable);
+    const auto& x = a.increments.back();
+    const auto& y = b.increments.back();
+    std::printf("classes %d, 15 vs 30 days: damage %.2e %.2e, PWC %.2e, rut %.2e\n", classes, rel(y.damage[0], x.damage[0]),
+                rel(y.damage[1], x.damage[1]), rel(y.pwc_percent, x.pwc_percent), rel(y.rut_total_m, x.rut_total_m));
+    return std::vector<double>{rel(y.damage[0], x.damage[0]), rel(y.damage[1], x.damage[1]), rel(y.pwc_percent, x.pwc_percent),
+                               rel(y.rut_total_m, x.rut_total_m)};
+  };
+  const auto four = halving(4);
+  for (std::size_t i = 0; i < four.size(); ++i) EXPECT_LT(four[i], 0.015) << i;
+  const auto middle_day = halving(0);
+  EXPECT_GT(middle_day[2], 0.05);  // the middle-day rule fails this check (the test is not empty)
+}
+
 TEST(DesignTemperatureClasses, ClassesAreReadStrictly) {
   json d = design_json(1.0, 30);
   d["time"]["period_temperatures"] = {{"classes", 3}};
