@@ -79,6 +79,13 @@ TEST_F(DesignCli, BadInputNamesTheFieldAndTheValue) {
   p["time"]["increment_days"] = 400;
   EXPECT_NE(bad(p).err.find("/time/increment_days: is longer than the design life (183 days), got 400"), std::string::npos);
   p = project();
+  p["time"]["period_temperatures"] = {{"classes", 9}};
+  EXPECT_NE(bad(p).err.find("/time/period_temperatures/classes: must be an integer in [1, 8], got 9"), std::string::npos);
+  p = project();
+  p["time"]["period_temperatures"] = "weekly";
+  EXPECT_NE(bad(p).err.find("/time/period_temperatures: expected \"middle_day\", \"increment_mean\" or {\"classes\": 1..8}, got \"weekly\""),
+            std::string::npos);
+  p = project();
   p["time"]["start_date"] = "2027-02-30";
   EXPECT_NE(bad(p).err.find("/time/start_date: expected a date YYYY-MM-DD, got \"2027-02-30\""), std::string::npos);
   p = project();
