@@ -19,13 +19,15 @@ TEST(GroupResponder, EqualsTheEnginesOwnSuperpositionOfAllTyres) {
   const double p = 827e3, F = 17.5e3, sd = 0.305;
   engine::GroupGeometry tandem{{{-0.655, 0.0}, {-0.655, -sd}, {0.655, 0.0}, {0.655, -sd}}, {-0.655, 0.655}};
   engine::GroupGeometry steering{{{0.0, -0.5 * sd}}, {0.0}};
-  const std::vector<double> offsets = {-0.2, 0.0, 0.13};
+  // 0.5·sd puts the steering tyre's centre over the point: there ε_xx = ε_yy (axisymmetry), the
+  // two largest principal strains coincide, the hardest case of the closed-form eigenvalue.
+  const std::vector<double> offsets = {-0.2, 0.0, 0.13, 0.5 * sd};
   const std::vector<engine::StrainStation> stations = {{0.147, 2, engine::StrainComponent::max_principal},
                                                        {0.147 + 0.137, 3, engine::StrainComponent::vertical_compression}};
   const engine::GroupResponder g(s, stations, {tandem, steering}, offsets, F, p);
   std::vector<double> out;
   g.solve(s, out);
-  ASSERT_EQ(out.size(), 2u * 3u * (2u + 1u));
+  ASSERT_EQ(out.size(), 2u * 4u * (2u + 1u));
   for (std::size_t st = 0; st < stations.size(); ++st)
     for (std::size_t gi = 0; gi < 2; ++gi) {
       const auto& G = gi == 0 ? tandem : steering;
@@ -37,6 +39,9 @@ TEST(GroupResponder, EqualsTheEnginesOwnSuperpositionOfAllTyres) {
           const double ref = 1e6 * (st == 0 ? r[0].principal_strain[2] : -r[0].strain.zz);
           const double got = out[g.index(st, gi, w, a)];
           EXPECT_NEAR(got, ref, 1e-9 * std::fabs(ref)) << st << " " << gi << " " << w << " " << a;
+          if (st == 0 && gi == 1 && w == 3) {
+            EXPECT_NEAR(r[0].principal_strain[1], r[0].principal_strain[2], 1e-9 * std::fabs(ref));
+          }
         }
     }
   // The tandem's two axles see the same strain (symmetry), and the numbers are not trivial.
