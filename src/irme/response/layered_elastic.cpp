@@ -239,13 +239,13 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
   for (std::size_t p = 0; p < points.size(); ++p) {
     const auto& pt = points[p];
     const std::string w = "/points/" + std::to_string(p);
-    if (!std::isfinite(pt.x_m)) throw InputError(w + "/x", fmt::format("not finite: {}", pt.x_m));
-    if (!std::isfinite(pt.y_m)) throw InputError(w + "/y", fmt::format("not finite: {}", pt.y_m));
+    if (!std::isfinite(pt.x_m)) throw PointError(p, w + "/x", fmt::format("not finite: {}", pt.x_m));
+    if (!std::isfinite(pt.y_m)) throw PointError(p, w + "/y", fmt::format("not finite: {}", pt.y_m));
     if (!std::isfinite(pt.z_m) || pt.z_m < 0.0) {
-      throw InputError(w + "/z", fmt::format("depth must be >= 0 (below the surface), got {}", pt.z_m));
+      throw PointError(p, w + "/z", fmt::format("depth must be >= 0 (below the surface), got {}", pt.z_m));
     }
     if (pt.layer < 0 || static_cast<std::size_t>(pt.layer) > n_layers) {
-      throw InputError(w + "/layer", fmt::format("layer must be 1..{} (or 0 for automatic), got {}",
+      throw PointError(p, w + "/layer", fmt::format("layer must be 1..{} (or 0 for automatic), got {}",
                                                  n_layers, pt.layer));
     }
     double z = pt.z_m;
@@ -261,7 +261,7 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
       if (on_bottom && want == lay + 1) {
         chosen = lay + 1;
       } else if (want != lay) {
-        throw InputError(w + "/layer",
+        throw PointError(p, w + "/layer",
                          fmt::format("point at z = {} m lies in layer {}{}, not in layer {}", pt.z_m, lay + 1,
                                      on_bottom ? fmt::format(" (or {} below the interface)", lay + 2) : "",
                                      pt.layer));
@@ -409,7 +409,7 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
       const std::string why =
           st.surface ? fmt::format("a point at the surface (top layer {} m thick)", h1)
                      : fmt::format("a point evaluated at depth {} m", st.z);
-      throw InputError("/points/" + std::to_string(p),
+      throw PointError(p, "/points/" + std::to_string(p),
                        fmt::format("too costly to evaluate: {} at {} m from load {} (radius {} m) needs "
                                    "about {:.3g} Bessel evaluations (limit {:.3g}; the count grows like "
                                    "distance/depth); give a deeper point, a thicker top layer or a "

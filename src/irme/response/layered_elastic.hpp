@@ -23,6 +23,7 @@
 #include <memory>
 #include <string>
 #include <vector>
+#include "irme/core/error.hpp"
 
 namespace irme::response {
 
@@ -119,6 +120,19 @@ struct SolverOptions {
   // are skipped; the stresses and strains are the same to the last bit), for callers that need
   // strains only.
   bool displacements = true;
+};
+
+// Bad input about one evaluation point: where() is "/points/<i>[/field]" (as every InputError)
+// and point() is i, so that a caller that built the points from its own fields can name its field
+// without parsing where().
+class PointError : public InputError {
+ public:
+  PointError(std::size_t point, std::string where, std::string message)
+      : InputError(std::move(where), std::move(message)), point_(point) {}
+  std::size_t point() const noexcept { return point_; }
+
+ private:
+  std::size_t point_;
 };
 
 // One-shot solve: validates the input (throws irme::InputError) and returns one response per

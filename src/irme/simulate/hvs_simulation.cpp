@@ -111,15 +111,12 @@ HvsSimulation::HvsSimulation(Project project) : project_(std::move(project)), mo
       const auto st = structure(conditions(s0, 0.0, P, m.speed_m_per_s));
       models_->measurement.emplace(P, ResponseModel(st, dual_wheel(t, P), mdd));
     }
+  } catch (const response::PointError& e) {
+    // Point i of the MDD model is the i-th MDD depth (the last one the anchor).
+    const std::size_t i = e.point();
+    const std::string what = i < m.depths_m.size() ? "/measurements/depths/" + std::to_string(i) : "/measurements/anchor_depth";
+    rethrow_computed(e, "at the start of the test, in the MDD model (measurements.position and depths, the dual wheel)", what);
   } catch (const InputError& e) {
-    // The engine's "/points/<i>" is the i-th MDD depth (the last one the anchor).
-    std::string where = e.where();
-    if (where.rfind("/points/", 0) == 0) {
-      const std::size_t i = std::stoul(where.substr(8));
-      const std::string what = i < m.depths_m.size() ? "/measurements/depths/" + std::to_string(i) : "/measurements/anchor_depth";
-      rethrow_computed(e, "at the start of the test, in the MDD model (measurements.position and depths, the dual wheel)",
-                       what);
-    }
     rethrow_computed(e, "at the start of the test, in the MDD model");
   }
 }
