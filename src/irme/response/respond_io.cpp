@@ -11,7 +11,7 @@
 #include "irme/core/ranges.hpp"
 #include "irme/io/csv.hpp"
 #include "irme/io/json_input.hpp"
-#include "irme/materials/interface_slip.hpp"
+#include "irme/materials/layer_reader.hpp"
 
 namespace irme::response {
 
@@ -48,10 +48,9 @@ double positive_quantity(const json& obj, const char* key, const Dimension& dim,
   return v;
 }
 
-// The shared interface reader (materials::read_interface); a static response has no traffic, so
+// The interface of the shared layer reader as the engine's; a static response has no traffic, so
 // a slip table (k over cumulative ESAL) has no meaning here.
-Interface parse_interface(const json& v, const std::string& where) {
-  const materials::InterfaceSpec spec = materials::read_interface(v, where);
+Interface response_interface(const materials::InterfaceSpec& spec, const std::string& where) {
   switch (spec.kind) {
     case materials::InterfaceKind::bonded: return Interface::bonded();
     case materials::InterfaceKind::frictionless: return Interface::frictionless();
@@ -62,39 +61,21 @@ Interface parse_interface(const json& v, const std::string& where) {
                           "\"frictionless\" or a spring");
 }
 
+// The name, thickness, Poisson's ratio and interface go through the layer reader shared with the
+// HVS and design projects (materials::read_layer_common); the modulus is respond's own.
 Layer parse_layer(const json& L, const std::string& w, bool last) {
-  io::check_keys(L, {"thickness", "modulus", "poisson", "interface_below"}, w);
+  io::require_object(L, w);
+  io::check_keys(L, {"name", "thickness", "modulus", "poisson", "interface_below"}, w);
+  const materials::LayerCommon common = materials::read_layer_common(L, w, last, materials::kRespondLayerRules);
   Layer layer;
-  if (last) {
-    if (given(L, "thickness")) {
-      throw InputError(child_pointer(w, "thickness"),
-                       "the last layer is the half-space and has no thickness (got " +
-                           L.at("thickness").dump() + "); add a layer below it");
-    }
-    if (given(L, "interface_below")) {
-      throw InputError(child_pointer(w, "interface_below"),
-                       "the last layer is the half-space and has no interface below it");
-    }
-    layer.thickness_m = kHalfSpace;
-  } else {
-    layer.thickness_m = positive_quantity(L, "thickness", Dimension::length_m, w, "thickness");
-    if (!std::isfinite(layer.thickness_m)) {
-      throw InputError(child_pointer(w, "thickness"), "thickness must be finite");
-    }
-  }
+  layer.thickness_m = last ? kHalfSpace : common.thickness_m;
   layer.modulus_Pa = positive_quantity(L, "modulus", Dimension::stress_Pa, w, "modulus");
   if (!kModulusRange_Pa.contains(layer.modulus_Pa)) {
     throw InputError(child_pointer(w, "modulus"), fmt::format("modulus must be {}, got {} ({})", kModulusRange_Pa.text,
                                                               show(layer.modulus_Pa), L.at("modulus").dump()));
   }
-  layer.poisson = io::number(L, "poisson", w);
-  if (!(layer.poisson > 0.0 && layer.poisson <= 0.5)) {
-    throw InputError(child_pointer(w, "poisson"),
-                     "Poisson's ratio must be in (0, 0.5], got " + show(layer.poisson));
-  }
-  if (!last && given(L, "interface_below")) {
-    layer.interface_below = parse_interface(L.at("interface_below"), child_pointer(w, "interface_below"));
-  }
+  layer.poisson = common.poisson;
+  if (!last) layer.interface_below = response_interface(common.interface_below, child_pointer(w, "interface_below"));
   return layer;
 }
 

@@ -11,6 +11,7 @@
 #include "irme/core/ranges.hpp"
 #include "irme/io/csv.hpp"
 #include "irme/io/json_input.hpp"
+#include "irme/materials/layer_reader.hpp"
 #include "irme/materials/material_file.hpp"
 #include "irme/simulate/outputs.hpp"
 
@@ -71,20 +72,12 @@ LayerSpec parse_layer(const json& v, const std::string& where, bool last, const 
   } else {
     throw InputError(child_pointer(where, "type"), "expected \"asphalt\" or \"unbound\", got \"" + type + "\"");
   }
-  layer.name = io::string_field(v, "name", where);
-  if (layer.name.empty()) throw InputError(child_pointer(where, "name"), "must not be empty");
-  if (last) {
-    auto t = optional_quantity(v, "thickness", Dimension::length_m, where);
-    if (t) throw InputError(child_pointer(where, "thickness"), "the last layer is a half-space; remove its thickness");
-    layer.thickness_m = std::numeric_limits<double>::infinity();
-    if (v.contains("interface_below"))
-      throw InputError(child_pointer(where, "interface_below"), "the last layer has no interface below");
-  } else {
-    layer.thickness_m = positive(quantity(v, "thickness", Dimension::length_m, where), child_pointer(where, "thickness"));
-  }
-  layer.poisson = optional_number(v, "poisson", where).value_or(0.35);
-  if (!(layer.poisson > 0.0 && layer.poisson <= 0.5))
-    throw InputError(child_pointer(where, "poisson"), "must be in (0, 0.5], got " + io::format_number(layer.poisson));
+  // name, thickness, poisson, interface_below: the reader shared with respond files.
+  const materials::LayerCommon common = materials::read_layer_common(v, where, last, materials::kProjectLayerRules);
+  layer.name = common.name;
+  layer.thickness_m = common.thickness_m;
+  layer.poisson = common.poisson;
+  layer.interface_below = common.interface_below;
   if (layer.kind == LayerKind::asphalt) {
     const std::string mw = child_pointer(where, "material");
     auto it = v.find("material");
@@ -126,10 +119,6 @@ LayerSpec parse_layer(const json& v, const std::string& where, bool last, const 
       if (!(*m > 0.0 && *m <= 1.0)) throw InputError(child_pointer(where, "min_factor"), "must be in (0, 1], got " + io::format_number(*m));
       u.min_factor = *m;
     }
-  }
-  if (!last) {
-    auto it = v.find("interface_below");
-    if (it != v.end()) layer.interface_below = materials::read_interface(*it, child_pointer(where, "interface_below"));
   }
   return layer;
 }
