@@ -15,7 +15,6 @@
 
 #include "irme/climate/climate.hpp"
 #include "irme/design/design.hpp"
-#include "irme/engine/temperatures.hpp"
 
 namespace cl = irme::climate;
 namespace ds = irme::design;
@@ -71,11 +70,16 @@ TEST(SharedClimate, DepthInterpolationErrorIsBelowOneHundredthOfADegree) {
   std::vector<double> grid_values;
   for (std::size_t h = 0; h < run.hours(); ++h)
     for (std::size_t d = 0; d < both.size(); d += 2) grid_values.push_back(run.at(h, d));
-  const irme::engine::TabulatedTemperatures interpolated(grid, grid_values);
+  // The grid values as a history of their own, interpolated in depth by the climate module's
+  // TemperatureHistory::at_depth (the interpolation the shared history uses).
+  std::vector<cl::CalendarHour> calendar;
+  for (std::size_t h = 0; h < std::size_t(cl::kHoursPerYear); ++h) calendar.push_back(run.calendar(h));
+  const cl::TemperatureHistory interpolated(grid, run.hours(), grid_values, calendar);
   double worst = 0.0, sum = 0.0;
   for (std::int64_t h = c.offset; h < c.offset + c.hours; ++h)
     for (std::size_t m = 0; m < mids.size(); ++m) {
-      const double e = std::fabs(interpolated.at(h, mids[m]) - run.at(static_cast<std::size_t>(h), 2 * m + 1));
+      const double e = std::fabs(interpolated.at_depth(static_cast<std::size_t>(h), mids[m]) -
+                                 run.at(static_cast<std::size_t>(h), 2 * m + 1));
       worst = std::max(worst, e);
       sum += e;
     }

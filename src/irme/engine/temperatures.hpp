@@ -1,6 +1,7 @@
 // irme/engine/temperatures.hpp — the temperature source of the incremental-recursive engine.
 //
-// One interface for every source (the climate model's hourly history, a hand-given table, a
+// One interface for every source (the climate model's hourly history, climate::TemperatureHistory,
+// which also holds tabulated values and interpolates them in depth; a hand-given table, a
 // constant or a daily cycle): the pavement temperature (°C) at depth z (m, surface 0) for hour
 // index h of the run. Hour h is the clock hour [h, h+1) counted from 00:00 of the run's first
 // day; a source built from hour-ending data stores at index h the value at the end of that hour.
@@ -10,7 +11,6 @@
 
 #include <cstdint>
 #include <memory>
-#include <vector>
 
 namespace irme::engine {
 
@@ -23,20 +23,6 @@ class HourlyTemperatures {
   virtual double at(std::int64_t hour, double depth_m) const = 0;
   // Mean over hours first, first+1, ..., first+count-1.
   double mean(std::int64_t first, int count, double depth_m) const;
-};
-
-// Hourly values on a fixed set of depths (ascending), interpolated linearly in depth and constant
-// above the shallowest and below the deepest. values[h * depths.size() + d].
-class TabulatedTemperatures : public HourlyTemperatures {
- public:
-  TabulatedTemperatures(std::vector<double> depths_m, std::vector<double> values_C);
-  std::int64_t hours() const override;
-  double at(std::int64_t hour, double depth_m) const override;
-  const std::vector<double>& depths_m() const { return depths_; }
-
- private:
-  std::vector<double> depths_;
-  std::vector<double> values_;
 };
 
 // A function of (hour, depth) with no end (constants, daily cycles).
