@@ -19,13 +19,9 @@ using io::check_keys;
 using io::child_pointer;
 using io::optional_number;
 using io::optional_quantity;
+using io::positive;
 using io::quantity;
 using io::quantity_value;
-
-double positive(double v, const std::string& where) {
-  if (!(v > 0.0) || !std::isfinite(v)) throw InputError(where, "must be > 0, got " + io::format_number(v));
-  return v;
-}
 
 int integer_field(const json& object, std::string_view key, const std::string& where, int fallback, int min_value,
                   int max_value) {

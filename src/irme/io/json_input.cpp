@@ -7,6 +7,7 @@
 
 #include "irme/core/error.hpp"
 #include "irme/core/utf8.hpp"
+#include "irme/io/csv.hpp"
 #include "irme/io/text_file.hpp"
 
 namespace irme::io {
@@ -225,6 +226,11 @@ std::string string_field(const json& object, std::string_view key, const std::st
   if (it == object.end()) throw InputError(field, "missing required field");
   if (!it->is_string()) throw InputError(field, "expected a string, got " + it->dump());
   return it->get<std::string>();
+}
+
+double positive(double value, const std::string& where) {
+  if (!(value > 0.0) || !std::isfinite(value)) throw InputError(where, "must be > 0, got " + format_number(value));
+  return value;
 }
 
 }  // namespace irme::io

@@ -71,4 +71,8 @@ std::optional<double> optional_number(const json& object, std::string_view key,
                                       const std::string& where);
 std::string string_field(const json& object, std::string_view key, const std::string& where);
 
+// `value` itself if it is > 0 and finite; otherwise InputError(where, "must be > 0, got <value>")
+// (10 significant digits): the check of a positive value in the project files and layers.
+double positive(double value, const std::string& where);
+
 }  // namespace irme::io

@@ -1,7 +1,6 @@
 // The one reader of a layer's shared part (irme/materials/layer_reader.hpp).
 #include "irme/materials/layer_reader.hpp"
 
-#include <cmath>
 #include <limits>
 
 #include <nlohmann/json.hpp>
@@ -45,9 +44,7 @@ LayerCommon read_layer_common(const json& v, const std::string& where, bool last
                        "the last layer is the half-space and has no interface below it");
     layer.thickness_m = std::numeric_limits<double>::infinity();
   } else {
-    layer.thickness_m = io::quantity(v, "thickness", Dimension::length_m, where);
-    if (!(layer.thickness_m > 0.0)) throw InputError(tw, "must be > 0, got " + io::format_number(layer.thickness_m));
-    if (!std::isfinite(layer.thickness_m)) throw InputError(tw, "must be finite, got " + v.at("thickness").dump());
+    layer.thickness_m = io::positive(io::quantity(v, "thickness", Dimension::length_m, where), tw);
   }
   const auto nu = rules.default_poisson ? io::optional_number(v, "poisson", where).value_or(*rules.default_poisson)
                                         : io::number(v, "poisson", where);

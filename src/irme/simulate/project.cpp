@@ -22,6 +22,7 @@ using io::check_keys;
 using io::child_pointer;
 using io::optional_number;
 using io::optional_quantity;
+using io::positive;
 using io::quantity;
 using io::quantity_value;
 
@@ -30,11 +31,6 @@ const Dimension kNm{1, 1, 0};  // N·m (bending stiffness S); stored in N·mm
 std::filesystem::path resolve(const std::filesystem::path& directory, const std::string& name) {
   std::filesystem::path p(name);
   return p.is_absolute() ? p : directory / p;
-}
-
-double positive(double v, const std::string& where, const char* what = "must be > 0") {
-  if (!(v > 0.0) || !std::isfinite(v)) throw InputError(where, std::string(what) + ", got " + io::format_number(v));
-  return v;
 }
 
 int integer_field(const json& object, std::string_view key, const std::string& where, int fallback, int min_value,
