@@ -50,6 +50,8 @@ const irme::cli::CommandRegistrar registrar(10, [](CLI::App& app) {
       "   \"loads\":  [{\"x\": 0, \"y\": 0, \"force\": \"40 kN\", \"pressure\": \"690 kPa\"}],  (two of force/pressure/radius)\n"
       "   \"points\": [{\"x\": 0, \"y\": 0, \"z\": 0.15, \"layer\": 1}]}     (layer picks the side of an interface)\n"
       "or a batch {\"cases\": [case, ...]}.\n"
+      "A layer may also have a \"name\" (a label). name, thickness, poisson and interface_below are read\n"
+      "by the layer reader of the HVS and design projects (the same units, ranges and messages).\n"
       "Output per point: displacement (x, y, z; z positive down), stress and strain tensors (tension\n"
       "positive, tensor shear strains), principal stresses and strains (ascending); SI units.\n"
       "Formats and column names: docs/respond-format.md. Method and accuracy: docs/response.md.\n\n"

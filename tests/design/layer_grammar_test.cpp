@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "irme/climate/climate.hpp"
 #include "irme/core/error.hpp"
 #include "irme/design/design.hpp"
 #include "irme/io/json_input.hpp"
@@ -174,6 +175,18 @@ TEST(LayerGrammar, ABadValueGivesTheSamePointerAndMessageInAllThreeFileKinds) {
     }
     EXPECT_EQ(h, r) << what;
     EXPECT_EQ(d, r) << what;
+  }
+}
+
+// `irme temperatures` reads only the thermal view of the same layers (climate::read_thermal_layers:
+// name, type, thickness, thermal); a bad thickness there gets the message of the other three.
+TEST(LayerGrammar, TheThermalViewOfADesignProjectReportsABadThicknessAsTheDesignReaderDoes) {
+  for (const json& bad : {json(-0.084), json("-84 mm"), json(0), json("6 furlongs")}) {
+    json d = design_doc();
+    d["layers"][1]["thickness"] = bad;
+    const Error thermal = error_of([&] { irme::climate::read_thermal_layers(d["layers"], "/layers"); });
+    EXPECT_EQ(thermal, error_of([&] { irme::design::parse_design_project(d, kDesign.parent_path()); })) << bad.dump();
+    EXPECT_EQ(thermal.first, "/layers/1/thickness") << bad.dump();
   }
 }
 
