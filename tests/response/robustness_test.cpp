@@ -37,6 +37,31 @@ const std::vector<double> kDepths = {0.01, 0.1, 0.5, 1.0, 3.0, 10.0, 100.0};
 // Before the fix a 1 µm top layer put the first wavenumber panel at [0, 2e4 1/m], so e^{-mz}
 // at z = 0.1 m was integrated with 12 nodes over 2000 decay lengths: w came out 3e-10 m
 // instead of 1.2e-3 m, and 0 deeper down.
+// An error about one evaluation point carries that point's index as well as its pointer, so a
+// caller that built the points from its own fields (the HVS MDD depths) names its own field.
+TEST(ResponseRobustness, PointErrorsCarryThePointIndex) {
+  Structure s;
+  s.layers = {{0.1, 3e9, 0.35}, {kHalfSpace, 1e8, 0.4}};
+  const std::vector<CircularLoad> loads{CircularLoad::from_force_pressure(0.0, 0.0, 20e3, 700e3)};
+  std::vector<EvaluationPoint> pts{{0.0, 0.0, 0.05, 0}, {0.1, 0.0, 0.2, 0}, {0.0, std::nan(""), 0.3, 0}};
+  try {
+    solve(s, loads, pts);
+    FAIL() << "a NaN coordinate was accepted";
+  } catch (const PointError& e) {
+    EXPECT_EQ(e.point(), 2u);
+    EXPECT_EQ(e.where(), "/points/2/y");
+  }
+  pts[2].y_m = 0.0;
+  pts[1].z_m = -0.01;
+  try {
+    solve(s, loads, pts);
+    FAIL() << "a negative depth was accepted";
+  } catch (const PointError& e) {
+    EXPECT_EQ(e.point(), 1u);
+    EXPECT_EQ(e.where(), "/points/1/z");
+  }
+}
+
 TEST(ResponseRobustness, ThinTopLayerOfTheSameMaterialIsTheHalfSpace) {
   for (double h : {1e-3, 1e-6, 1e-9}) {
     Structure s;
