@@ -121,7 +121,7 @@ std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const 
     // Only the hours the run reads are kept (the model still steps through every hour): the first
     // year (aging's driving temperature), and for each increment the days its periods read — the
     // representative day and the two after it (periods after midnight, hours past 24:00), or every
-    // day of the increment and the two after it for increment-mean temperatures.
+    // day of the increment and the two after it for increment-mean temperatures and temperature classes.
     const std::size_t reported = static_cast<std::size_t>(years) * climate::kHoursPerYear;
     std::vector<bool> keep(reported, false);
     const auto keep_days = [&](std::int64_t first, std::int64_t last) {
