@@ -2,6 +2,9 @@
 // (244 increments × 5 periods, 4 axle groups with 16–23 load brackets each, 5 wander positions),
 // input to outputs in memory: reading the project, the climate model's temperatures, the run and
 // the output files. Target <= 0.2 s. Counters: solves, and the share of the climate model.
+// Arg(1): the design's numerics (8 kernel nodes per wavenumber panel, converged climate years
+// copied); Arg(0): the baseline of the ratio in the same run, the numerics before those two
+// changes (12 nodes, every climate hour stepped).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -18,9 +21,14 @@ void BM_Design20Years(benchmark::State& state) {
   double climate_s = 0.0, run_s = 0.0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    const auto project = irme::design::read_design_project(kExample);
+    auto project = irme::design::read_design_project(kExample);
+    irme::climate::SolverOptions climate;
+    if (state.range(0) == 0) {
+      project.numerics.kernel_order = 12;
+      climate.periodic_tolerance_C = -1.0;
+    }
     irme::design::DesignRunOptions o;
-    o.temperatures = irme::design::precompute_temperatures(project);
+    o.temperatures = irme::design::precompute_temperatures(project, climate);
     const auto t1 = std::chrono::steady_clock::now();
     const auto result = irme::design::run_design(project, o);
     const auto files = irme::design::design_outputs(project, result);
@@ -34,6 +42,6 @@ void BM_Design20Years(benchmark::State& state) {
   state.counters["run_s"] = run_s;
   state.counters["us_per_solve"] = 1e6 * run_s / double(solves);
 }
-BENCHMARK(BM_Design20Years)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Design20Years)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

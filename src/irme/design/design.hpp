@@ -149,7 +149,9 @@ DesignProject parse_design_project(const json& document, const std::filesystem::
 // climate model only the hours a run reads are kept (the first year and the days of each
 // increment's periods), so share it only between runs with the same `time` settings; reading
 // another hour throws std::out_of_range.
-std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const DesignProject& project);
+// `climate_options`: the climate model's numerics (e.g. periodic_tolerance_C < 0 steps every hour).
+std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const DesignProject& project,
+                                                                          const climate::SolverOptions& climate_options = {});
 
 struct DesignRunOptions {
   bool exact = false;  // overrides project.numerics.exact when true

@@ -96,7 +96,8 @@ class ClimateTemperatures : public engine::HourlyTemperatures {
 
 }  // namespace
 
-std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const DesignProject& p) {
+std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const DesignProject& p,
+                                                                          const climate::SolverOptions& climate_options) {
   if (p.temperature.kind == TemperatureInput::Kind::climate) {
     std::vector<climate::ThermalLayer> layers;
     double asphalt_bottom = 0.0;
@@ -137,7 +138,7 @@ std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const 
       else keep_days(mid, mid + 2);
     }
     auto history = std::make_shared<const climate::TemperatureHistory>(
-        climate::compute_temperatures(layers, p.temperature.climate, years, depths, {}, &keep));
+        climate::compute_temperatures(layers, p.temperature.climate, years, depths, climate_options, &keep));
     return std::make_shared<ClimateTemperatures>(std::move(history), offset);
   }
   auto spec = std::make_shared<simulate::TemperatureSpec>(p.temperature.spec);
