@@ -144,7 +144,9 @@ const irme::cli::CommandRegistrar registrar(70, [](CLI::App& app) {
   auto* cmd = app.add_subcommand("design", "Simulate a pavement's design life under mixed traffic and climate (incremental-recursive ME).");
   cmd->footer(
       "The life runs in increments (30 days by default), each represented by its middle day split into\n"
-      "daily periods (5 periods of 4, 4, 5, 5, 6 h from 13:00). Per period, from the committed state:\n"
+      "daily periods (5 periods of 4, 4, 5, 5, 6 h from 13:00); time.period_temperatures may instead take\n"
+      "each period's mean over every day of the increment, or {\"classes\": C} classes of its days ranked\n"
+      "by temperature, run in turn (docs/design-simulation.md \"Time\"). Per period, from the committed state:\n"
       "temperatures -> asphalt moduli (master curve at one third of the layer, loading time (0.2 m + z)/v,\n"
       "damage, aging) -> interface k from cumulative ESAL -> unbound moduli (confinement, load level,\n"
       "seasonal factor) -> strains under every axle group, load bracket and wander position -> fatigue\n"
