@@ -95,6 +95,13 @@ void expect_fast_near_exact(const irme::design::DesignResult& fast, const irme::
               rel(f.rut_total_m, e.rut_total_m), fast.solves, exact.solves);
 }
 
+// The bundled Sacramento example (its climate, traffic and structure) cut to its first `years`.
+DesignProject example_first_years(double years) {
+  DesignProject p = irme::design::read_design_project(std::filesystem::path(IRME_SOURCE_DIR) / "examples/design-sacramento/project.json");
+  p.time.design_life_years = years;
+  return p;
+}
+
 TEST(DesignReducesToSimulate, SameDamageHistoryAsAnHvsTest) {
   // HVS: 48 hours of 1000 passes of a 40 kN dual wheel at 20 C, five wander positions over ±50 mm.
   const json hvs = {{"shift_factor", 3},
@@ -154,8 +161,7 @@ TEST(DesignExact, FastMethodWithinHalfAPercentOfBruteForce) {
 // shortened to its first 2 years so that the brute force takes about a second: the first years
 // carry the fastest damage and rut growth, where the interpolation matters most.
 TEST(DesignExact, FastMethodWithinHalfAPercentOfBruteForceOnTheExample) {
-  DesignProject p = irme::design::read_design_project(std::filesystem::path(IRME_SOURCE_DIR) / "examples/design-sacramento/project.json");
-  p.time.design_life_years = 2.0;
+  DesignProject p = example_first_years(2.0);
   irme::design::DesignRunOptions o;
   o.temperatures = irme::design::precompute_temperatures(p);
   const auto fast = irme::design::run_design(p, o);
@@ -172,8 +178,7 @@ TEST(DesignExact, FastMethodWithinHalfAPercentOfBruteForceOnTheExample) {
 // kernel_order); the response engine's default 12 gives the same final damage, PWC and rut to
 // 1e-5 relative on the example's first 2 years (the fast-vs-exact bound above is 250 times wider).
 TEST(DesignNumerics, EightKernelNodesPerPanelAgreeWithTwelveOnTheExample) {
-  DesignProject p = irme::design::read_design_project(std::filesystem::path(IRME_SOURCE_DIR) / "examples/design-sacramento/project.json");
-  p.time.design_life_years = 2.0;
+  DesignProject p = example_first_years(2.0);
   ASSERT_EQ(p.numerics.kernel_order, 8);
   irme::design::DesignRunOptions o;
   o.temperatures = irme::design::precompute_temperatures(p);
@@ -216,8 +221,7 @@ TEST(DesignIncrements, HalvingTheIncrementChangesTheResultsByLessThanOnePercent)
 // averaged away by one class) approaches the reference monotonically, and the top layer's damage
 // and PWC are nearer with 2, 4 or 8 classes than with one. One class is "increment_mean" exactly.
 TEST(DesignTemperatureClasses, MoreClassesApproachTheOneDayIncrementReference) {
-  DesignProject p = irme::design::read_design_project(std::filesystem::path(IRME_SOURCE_DIR) / "examples/design-sacramento/project.json");
-  p.time.design_life_years = 2.0;
+  DesignProject p = example_first_years(2.0);
   irme::design::DesignRunOptions o;
   p.time.increment_mean_temperatures = true;  // keeps every day's hours of the climate history
   o.temperatures = irme::design::precompute_temperatures(p);
@@ -258,8 +262,7 @@ TEST(DesignTemperatureClasses, MoreClassesApproachTheOneDayIncrementReference) {
 // 1.5 %: the 1 % is met on the 20-year example only from 8 classes, and within 1 % only by
 // a thin margin on other lives (docs/design-simulation.md "Checks").
 TEST(DesignTemperatureClasses, HalvingTheIncrementMovesTheExampleLittleWithFourClasses) {
-  DesignProject p = irme::design::read_design_project(std::filesystem::path(IRME_SOURCE_DIR) / "examples/design-sacramento/project.json");
-  p.time.design_life_years = 2.0;
+  DesignProject p = example_first_years(2.0);
   irme::design::DesignRunOptions o;
   p.time.increment_mean_temperatures = true;  // keeps every day's hours of the climate history
   o.temperatures = irme::design::precompute_temperatures(p);

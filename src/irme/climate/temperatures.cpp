@@ -152,7 +152,6 @@ TemperatureHistory compute_temperatures(const std::vector<ThermalLayer>& layers,
   for (double z : depths) kept.push_back(model.mesh().node_at(z));
   const double T_deep = spec.deep_temperature();
   ConductionState T = model.uniform(T_deep);
-  std::vector<SurfaceForcing> forcings;
   const std::size_t n = model.unknowns();
   // Rows of V for the kept nodes below the surface (the surface is the state's own value).
   std::vector<std::size_t> interior;
@@ -178,6 +177,7 @@ TemperatureHistory compute_temperatures(const std::vector<ThermalLayer>& layers,
   // are copied from it instead of being stepped (docs/climate.md "Numerics").
   const bool weather = spec.source == ClimateSpec::Source::weather;
   const std::size_t P = weather ? static_cast<std::size_t>(kHoursPerYear) : spec.surface_C.size();
+  std::vector<SurfaceForcing> forcings;
   const auto step = [&](std::size_t h) {
     if (weather) model.step_hour(T, forcings[h % P], T_deep);
     else model.step_hour_fixed_surface(T, spec.surface_C[h % P], T_deep);
