@@ -11,6 +11,7 @@
 
 #include "irme/core/error.hpp"
 #include "irme/design/design.hpp"
+#include "irme/engine/bracket_strains.hpp"
 #include "irme/engine/driver.hpp"
 #include "irme/engine/group_response.hpp"
 #include "irme/io/csv.hpp"
@@ -50,15 +51,6 @@ engine::GroupGeometry group_geometry(const traffic::AxleGroup& g, const traffic:
 
 double tyre_load_N(const traffic::AxleGroup& g, double group_load_N) {
   return group_load_N / (2.0 * traffic::axles_per_group(g.type) * traffic::tyres_per_hub(g.type));
-}
-
-// Lagrange weights of nodes x at t.
-std::vector<double> lagrange(const std::vector<double>& x, double t) {
-  std::vector<double> w(x.size(), 1.0);
-  for (std::size_t i = 0; i < x.size(); ++i)
-    for (std::size_t j = 0; j < x.size(); ++j)
-      if (j != i) w[i] *= (t - x[j]) / (x[i] - x[j]);
-  return w;
 }
 
 struct Sublayer {
@@ -235,22 +227,28 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     refs.back() = *distinct.rbegin();
   }
   const std::size_t R = refs.size();
-  std::vector<double> log_refs;
-  for (double F : refs) log_refs.push_back(std::log(F));
-  // Per (group, bracket): the reference load it is (exact), or Lagrange weights in log load.
-  struct BracketInterp {
-    int exact = -1;
-    std::vector<double> w;
+  engine::BracketStrains brackets(refs, tyre_load);
+  // Per group: the brackets' shares, and per output column (wander × application) the wander weight.
+  std::vector<Eigen::VectorXd> share(G), column_weight(G);
+  for (std::size_t g = 0; g < G; ++g) {
+    const auto& br = tr.groups[g].brackets;
+    share[g].resize(static_cast<Eigen::Index>(br.size()));
+    for (std::size_t b = 0; b < br.size(); ++b) share[g][static_cast<Eigen::Index>(b)] = br[b].share;
+    const std::size_t apps = geometry[g].application_x_m.size();
+    column_weight[g].resize(static_cast<Eigen::Index>(W * apps));
+    for (std::size_t w = 0; w < W; ++w)
+      for (std::size_t ap = 0; ap < apps; ++ap) column_weight[g][static_cast<Eigen::Index>(w * apps + ap)] = wander[w].weight;
+  }
+  // Σ_b share_b·Σ_c weight_c·X(b, c), and the largest X of the brackets with a positive share.
+  const auto weighted_sum = [&](std::size_t g, const Eigen::ArrayXXd& X) {
+    return share[g].dot(X.matrix() * column_weight[g]);
   };
-  std::vector<std::vector<BracketInterp>> interp(G);
-  for (std::size_t g = 0; g < G; ++g)
-    for (double F : tyre_load[g]) {
-      BracketInterp bi;
-      auto it = std::find(refs.begin(), refs.end(), F);
-      if (it != refs.end()) bi.exact = static_cast<int>(it - refs.begin());
-      else bi.w = lagrange(log_refs, std::log(F));
-      interp[g].push_back(std::move(bi));
-    }
+  const auto largest = [&](std::size_t g, const Eigen::ArrayXXd& X) {
+    double m = -std::numeric_limits<double>::infinity();
+    for (Eigen::Index b = 0; b < X.rows(); ++b)
+      if (share[g][b] > 0.0) m = std::max(m, X.row(b).maxCoeff());
+    return m;
+  };
 
   // ---- Traffic volume and the periods' shares of each group's daily passes.
   const std::int64_t life_days = p.life_days();
@@ -336,35 +334,9 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
   // Temperature classes per period: 0 = the middle day; "increment_mean" = one class of all the days.
   const int n_classes = p.time.temperature_classes > 0 ? p.time.temperature_classes : (p.time.increment_mean_temperatures ? 1 : 0);
   const std::int64_t start_day = days_from_civil(p.time.start);
-  std::vector<std::vector<double>> strains(R), logs(R);
+  std::vector<std::vector<double>> strains(R);
   std::vector<double> E(n), Ei(n), T(n), k(n - 1), bond(n - 1), T_sub(sublayers.size());
   const double inf = std::numeric_limits<double>::infinity();
-
-  // log strain (microstrain; −inf for a non-positive strain) of bracket b of group g at output index idx.
-  const auto log_strain = [&](std::size_t g, std::size_t b, std::size_t idx) {
-    const auto& bi = interp[g][b];
-    if (bi.exact >= 0) return logs[static_cast<std::size_t>(bi.exact)][idx];
-    double s = 0.0;
-    bool positive = true;
-    for (std::size_t r = 0; r < R; ++r) {
-      s += bi.w[r] * logs[r][idx];
-      positive = positive && logs[r][idx] > -inf;
-    }
-    if (positive) return s;
-    double e = 0.0;  // a sign change between reference loads: linear in log load
-    for (std::size_t r = 0; r < R; ++r) e += bi.w[r] * strains[r][idx];
-    return e > 0.0 ? std::log(e) : -inf;
-  };
-  const auto strain = [&](std::size_t g, std::size_t b, std::size_t idx) {
-    const auto& bi = interp[g][b];
-    if (bi.exact >= 0) return strains[static_cast<std::size_t>(bi.exact)][idx];
-    bool positive = true;
-    for (std::size_t r = 0; r < R; ++r) positive = positive && strains[r][idx] > 0.0;
-    if (positive) return std::exp(log_strain(g, b, idx));
-    double e = 0.0;  // a sign change between reference loads: linear in log load
-    for (std::size_t r = 0; r < R; ++r) e += bi.w[r] * strains[r][idx];
-    return e;
-  };
 
   // ---- The steps on the engine's driver: step = increment (its representative day), substep =
   // period of the day; the driver commits each increment and shows it to the recorders.
@@ -536,9 +508,8 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
           throw InputError(e.where(), where(std::string("the structure computed from the project: ") + e.message()));
         }
         ++result.solves;
-        logs[r].resize(strains[r].size());
-        for (std::size_t i = 0; i < strains[r].size(); ++i) logs[r][i] = strains[r][i] > 0.0 ? std::log(strains[r][i]) : -inf;
       }
+      brackets.update(strains, *responders[0]);
       cp.critical_microstrain.assign(n, std::vector<double>(G, kNaN));
       cp.damage_increment.assign(n, 0.0);
       cp.rut_increment_m.assign(n, 0.0);
@@ -553,23 +524,14 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         const std::size_t st = fatigue_station[gb];
         double dMN_eq = 0.0;
         for (std::size_t g = 0; g < G; ++g) {
-          const auto& grp = tr.groups[g];
-          const std::size_t apps = geometry[g].application_x_m.size();
-          double crit = -inf;
-          for (std::size_t b = 0; b < grp.brackets.size(); ++b) {
-            const double nb = day_trucks * passes[per][g] * grp.brackets[b].share * 1e-6;
-            if (!(nb > 0.0)) continue;
-            for (std::size_t w = 0; w < W; ++w) {
-              double sum = 0.0;
-              for (std::size_t ap = 0; ap < apps; ++ap) {
-                const double le = std::max(log_strain(g, b, responders[0]->index(st, g, w, ap)), log_floor);
-                crit = std::max(crit, le);
-                sum += std::exp(-fat.beta * (le - log_ref));
-              }
-              dMN_eq += nb * wander[w].weight * sum;
-            }
+          const double passes_g = day_trucks * passes[per][g] * 1e-6;  // million passes of the group
+          if (!(passes_g > 0.0)) {
+            cp.critical_microstrain[a][g] = 0.0;
+            continue;
           }
-          cp.critical_microstrain[a][g] = std::exp(crit);
+          const Eigen::ArrayXXd le = brackets.log_strain(st, g).max(log_floor);
+          dMN_eq += passes_g * weighted_sum(g, (-fat.beta * (le - log_ref)).exp());
+          cp.critical_microstrain[a][g] = std::exp(largest(g, le));
         }
         const double w1 = materials::damage_after_block(fat, s.damage[a], dMN_eq, fat.strain_ref_microstrain, E[a], Ei[a], T[a],
                                                         p.shift_factor, set.max_damage);
@@ -585,20 +547,10 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         const double log_ref = std::log(kRutReferenceStrain * 1e6);
         double N_eq = 0.0;
         for (std::size_t g = 0; g < G; ++g) {
-          const auto& grp = tr.groups[g];
-          const std::size_t apps = geometry[g].application_x_m.size();
-          for (std::size_t b = 0; b < grp.brackets.size(); ++b) {
-            const double nb = day_trucks * passes[per][g] * grp.brackets[b].share;
-            if (!(nb > 0.0)) continue;
-            for (std::size_t w = 0; w < W; ++w) {
-              double sum = 0.0;
-              for (std::size_t ap = 0; ap < apps; ++ap) {
-                const double le = log_strain(g, b, responders[0]->index(sl.station, g, w, ap));
-                if (le > -inf) sum += std::exp(inv_k * (le - log_ref));
-              }
-              N_eq += nb * wander[w].weight * sum;
-            }
-          }
+          const double passes_g = day_trucks * passes[per][g];
+          if (!(passes_g > 0.0)) continue;
+          const auto& le = brackets.log_strain(sl.station, g);
+          N_eq += passes_g * weighted_sum(g, (le > -inf).select((inv_k * (le - log_ref)).exp(), 0.0));
         }
         const double e1 = materials::mepdg_asphalt_plastic_strain_after(law, sl.kz, kRutReferenceStrain, T_sub[j], s.eps_p[j], N_eq);
         trial.eps_p[j] = e1;
@@ -611,23 +563,16 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         const auto& law = *layers[u.layer].unbound_rutting;
         double nsum = 0.0, e_top = 0.0, e_2 = 0.0;
         for (std::size_t g = 0; g < G; ++g) {
-          const auto& grp = tr.groups[g];
-          const std::size_t apps = geometry[g].application_x_m.size();
-          double crit = -inf;
-          for (std::size_t b = 0; b < grp.brackets.size(); ++b) {
-            const double nb = day_trucks * passes[per][g] * grp.brackets[b].share;
-            if (!(nb > 0.0)) continue;
-            for (std::size_t w = 0; w < W; ++w)
-              for (std::size_t ap = 0; ap < apps; ++ap) {
-                const double nw = nb * wander[w].weight;
-                const double e = strain(g, b, responders[0]->index(u.station_top, g, w, ap));
-                crit = std::max(crit, e);
-                e_top += nw * std::max(e, 0.0) * 1e-6;
-                if (u.subgrade) e_2 += nw * std::max(strain(g, b, responders[0]->index(u.station_second, g, w, ap)), 0.0) * 1e-6;
-                nsum += nw;
-              }
+          const double passes_g = day_trucks * passes[per][g];
+          if (!(passes_g > 0.0)) {
+            cp.critical_microstrain[u.layer][g] = -inf;
+            continue;
           }
-          cp.critical_microstrain[u.layer][g] = crit;
+          const Eigen::ArrayXXd e = brackets.strain(u.station_top, g);
+          cp.critical_microstrain[u.layer][g] = largest(g, e);
+          e_top += passes_g * weighted_sum(g, e.max(0.0)) * 1e-6;
+          if (u.subgrade) e_2 += passes_g * weighted_sum(g, brackets.strain(u.station_second, g).max(0.0)) * 1e-6;
+          nsum += passes_g * share[g].sum() * column_weight[g].sum();
         }
         if (!(nsum > 0.0)) continue;
         const auto coef = materials::tseng_lytton_coefficients(law, E_unbound_40[u.layer] * 1e6);

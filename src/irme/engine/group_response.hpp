@@ -50,6 +50,10 @@ class GroupResponder {
     return group_offset_[station * groups_.size() + group] + wander * groups_[group].application_x_m.size() + application;
   }
   std::size_t size() const { return size_; }
+  std::size_t stations() const { return stations_.size(); }
+  std::size_t groups() const { return groups_.size(); }
+  // Outputs of one station and group: wander positions × applications, from index(s, g, 0, 0).
+  std::size_t block_size(std::size_t group) const { return offsets_.size() * groups_[group].application_x_m.size(); }
   double tyre_load_N() const { return tyre_load_N_; }
 
  private:

@@ -1,0 +1,127 @@
+// Bracket strains from the reference loads' solves (irme/engine/bracket_strains.hpp).
+#include "irme/engine/bracket_strains.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace irme::engine {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Lagrange weights of the nodes x at t.
+std::vector<double> lagrange(const std::vector<double>& x, double t) {
+  std::vector<double> w(x.size(), 1.0);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t j = 0; j < x.size(); ++j)
+      if (j != i) w[i] *= (t - x[j]) / (x[i] - x[j]);
+  return w;
+}
+
+void check_load(double F, const char* what) {
+  if (!(F > 0.0) || !std::isfinite(F)) throw std::invalid_argument(std::string(what) + " must be positive and finite");
+}
+
+}  // namespace
+
+BracketStrains::BracketStrains(std::vector<double> reference_loads_N, std::vector<std::vector<double>> bracket_loads_N)
+    : refs_(std::move(reference_loads_N)), groups_(bracket_loads_N.size()) {
+  if (refs_.empty()) throw std::invalid_argument("BracketStrains: no reference load");
+  std::vector<double> log_refs;
+  for (double F : refs_) {
+    check_load(F, "a reference tyre load");
+    log_refs.push_back(std::log(F));
+  }
+  for (std::size_t i = 0; i < refs_.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (refs_[i] == refs_[j]) throw std::invalid_argument("BracketStrains: two equal reference loads");
+  const std::size_t R = refs_.size();
+  for (const auto& loads : bracket_loads_N) {
+    Eigen::MatrixXd W = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(loads.size()), static_cast<Eigen::Index>(R));
+    std::vector<int> exact;
+    for (std::size_t b = 0; b < loads.size(); ++b) {
+      check_load(loads[b], "a bracket's tyre load");
+      const auto it = std::find(refs_.begin(), refs_.end(), loads[b]);
+      exact.push_back(it == refs_.end() ? -1 : static_cast<int>(it - refs_.begin()));
+      const auto w = lagrange(log_refs, std::log(loads[b]));
+      for (std::size_t r = 0; r < R; ++r) W(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(r)) = exact.back() >= 0 ? double(std::size_t(exact.back()) == r) : w[r];
+    }
+    weights_.push_back(std::move(W));
+    exact_.push_back(std::move(exact));
+  }
+}
+
+void BracketStrains::update(const std::vector<std::vector<double>>& solved, const GroupResponder& layout) {
+  const std::size_t R = refs_.size();
+  if (solved.size() != R || layout.groups() != groups_) throw std::invalid_argument("BracketStrains::update: solves and layout do not match");
+  for (const auto& v : solved)
+    if (v.size() != layout.size()) throw std::invalid_argument("BracketStrains::update: a solve has the wrong size");
+  if (blocks_.empty()) {
+    for (std::size_t s = 0; s < layout.stations(); ++s)
+      for (std::size_t g = 0; g < groups_; ++g) blocks_.push_back({layout.index(s, g, 0, 0), layout.block_size(g), {}});
+    log_.resize(blocks_.size());
+  }
+  solved_ = &solved;
+  const auto Ri = static_cast<Eigen::Index>(R);
+  Eigen::MatrixXd L;
+  for (std::size_t k = 0; k < blocks_.size(); ++k) {
+    Block& blk = blocks_[k];
+    const std::size_t g = k % groups_;
+    const auto M = static_cast<Eigen::Index>(blk.size);
+    // The reference log strains (0 where not positive: those outputs are redone below).
+    L.resize(Ri, M);
+    blk.linear.clear();
+    for (std::size_t r = 0; r < R; ++r) {
+      const Eigen::Map<const Eigen::ArrayXd> e(solved[r].data() + blk.offset, M);
+      L.row(static_cast<Eigen::Index>(r)) = (e > 0.0).select(e, 1.0).log().matrix().transpose();
+    }
+    for (Eigen::Index c = 0; c < M; ++c) {
+      bool positive = true;
+      for (std::size_t r = 0; r < R; ++r) positive = positive && solved[r][blk.offset + static_cast<std::size_t>(c)] > 0.0;
+      if (!positive) blk.linear.push_back(static_cast<std::size_t>(c));
+    }
+    Eigen::ArrayXXd& out = log_[k];
+    out = (weights_[g] * L).array();
+    const auto& exact = exact_[g];
+    for (std::size_t b = 0; b < exact.size(); ++b)
+      if (exact[b] >= 0) out.row(static_cast<Eigen::Index>(b)) = L.row(exact[b]).array();
+    for (const std::size_t c : blk.linear) {
+      const auto ci = static_cast<Eigen::Index>(c);
+      for (std::size_t b = 0; b < exact.size(); ++b) {
+        const auto bi = static_cast<Eigen::Index>(b);
+        double e = 0.0;
+        if (exact[b] >= 0) {
+          e = solved[static_cast<std::size_t>(exact[b])][blk.offset + c];
+        } else {
+          for (std::size_t r = 0; r < R; ++r) e += weights_[g](bi, static_cast<Eigen::Index>(r)) * solved[r][blk.offset + c];
+        }
+        out(bi, ci) = e > 0.0 ? std::log(e) : -kInf;
+      }
+    }
+  }
+}
+
+Eigen::ArrayXXd BracketStrains::strain(std::size_t station, std::size_t group) const {
+  const std::size_t k = station * groups_ + group;
+  const Block& blk = blocks_[k];
+  const auto& solved = *solved_;
+  const auto& exact = exact_[group];
+  const auto& W = weights_[group];
+  Eigen::ArrayXXd out = log_[k].exp();
+  for (std::size_t b = 0; b < exact.size(); ++b)
+    if (exact[b] >= 0) out.row(static_cast<Eigen::Index>(b)) =
+        Eigen::Map<const Eigen::ArrayXd>(solved[static_cast<std::size_t>(exact[b])].data() + blk.offset, static_cast<Eigen::Index>(blk.size)).transpose();
+  for (const std::size_t c : blk.linear)
+    for (std::size_t b = 0; b < exact.size(); ++b) {
+      if (exact[b] >= 0) continue;
+      double e = 0.0;
+      for (std::size_t r = 0; r < refs_.size(); ++r) e += W(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(r)) * solved[r][blk.offset + c];
+      out(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(c)) = e;
+    }
+  return out;
+}
+
+}  // namespace irme::engine

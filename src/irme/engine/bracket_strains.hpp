@@ -1,0 +1,58 @@
+// irme/engine/bracket_strains.hpp — strains of every load bracket of every axle group,
+// interpolated from GroupResponder solves at a few reference tyre loads.
+//
+// The unbound moduli depend on the load, so every tyre load is a different structure; a design
+// period solves R reference loads and interpolates the brackets between them
+// (docs/design-simulation.md "Strains"):
+//   * a bracket whose load is a reference load takes that solve's strain;
+//   * otherwise, where the R reference strains at an output are all positive, the log strain is
+//     the Lagrange interpolation of the reference log strains in log tyre load;
+//   * where one is not positive (far from the tyres, where the strain changes sign), the strain
+//     itself is interpolated (the same Lagrange weights) — a log strain of −inf if that is ≤ 0.
+// Strains in microstrain. For a station s and group g, the outputs of GroupResponder::index(s, g,
+// w, a) are one block, column c = w·A_g + a (A_g applications per pass); the arrays below have one
+// row per bracket of the group and one column per output of that block.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "irme/engine/group_response.hpp"
+
+namespace irme::engine {
+
+class BracketStrains {
+ public:
+  // reference_loads_N: the tyre loads of the R solves (distinct, any order);
+  // bracket_loads_N[g][b]: the tyre load of bracket b of group g (N). Throws std::invalid_argument
+  // when a load is not positive and finite or the reference loads are not distinct.
+  BracketStrains(std::vector<double> reference_loads_N, std::vector<std::vector<double>> bracket_loads_N);
+
+  // Interpolates every bracket from solved[r] = GroupResponder::solve's output at reference load
+  // r; `layout` is one of those responders (they share stations, groups and wander positions).
+  void update(const std::vector<std::vector<double>>& solved, const GroupResponder& layout);
+
+  // After update(): natural log of the strain (−inf where not positive), brackets × outputs.
+  const Eigen::ArrayXXd& log_strain(std::size_t station, std::size_t group) const { return log_[station * groups_ + group]; }
+  // After update(): the strain itself (microstrain, any sign), brackets × outputs.
+  Eigen::ArrayXXd strain(std::size_t station, std::size_t group) const;
+
+  std::size_t references() const { return refs_.size(); }
+
+ private:
+  struct Block {
+    std::size_t offset = 0, size = 0;  // in the responders' output
+    std::vector<std::size_t> linear;   // outputs where some reference strain is not positive
+  };
+  std::vector<double> refs_;
+  std::size_t groups_ = 0;
+  std::vector<Eigen::MatrixXd> weights_;  // per group: brackets × R Lagrange weights in log load
+  std::vector<std::vector<int>> exact_;   // per group and bracket: the reference it equals, or −1
+  std::vector<Block> blocks_;             // per station × group
+  std::vector<Eigen::ArrayXXd> log_;      // per station × group
+  const std::vector<std::vector<double>>* solved_ = nullptr;
+};
+
+}  // namespace irme::engine

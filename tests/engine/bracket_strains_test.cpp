@@ -1,0 +1,83 @@
+// Bracket strains from reference-load solves against closed forms: with R reference loads the
+// Lagrange interpolation in log load is exact for log strains that are polynomials of degree
+// R − 1 in log load, and the linear branch (a reference strain not positive) is exact for strains
+// linear in log load; a bracket at a reference load takes that solve bit for bit.
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "irme/engine/bracket_strains.hpp"
+
+namespace {
+
+using namespace irme;
+
+// A small responder: the layout (stations × groups × wander × applications) is all the test uses.
+engine::GroupResponder layout() {
+  response::Structure s;
+  s.layers = {{0.15, 5e9, 0.35}, {response::kHalfSpace, 1e8, 0.4}};
+  engine::GroupGeometry tandem{{{-0.6, 0.0}, {0.6, 0.0}}, {-0.6, 0.6}};
+  engine::GroupGeometry single{{{0.0, 0.0}}, {0.0}};
+  const std::vector<engine::StrainStation> stations = {{0.15, 1, engine::StrainComponent::max_principal},
+                                                       {0.3, 2, engine::StrainComponent::vertical_compression}};
+  return engine::GroupResponder(s, stations, {tandem, single}, {-0.1, 0.0, 0.1}, 20e3, 700e3, 8);
+}
+
+TEST(BracketStrains, InterpolationIsExactForPolynomialsInLogLoadAndTheLinearBranch) {
+  const auto L = layout();
+  const std::vector<double> refs = {8e3, 20e3, 45e3};  // R = 3: exact up to quadratics in ln F
+  const std::vector<std::vector<double>> brackets = {{5e3, 8e3, 13e3, 30e3, 45e3, 60e3}, {11e3, 20e3, 37e3}};
+  engine::BracketStrains bs(refs, brackets);
+  // Output i: ln ε = c_i + p_i ln F + q_i (ln F)² (positive), except every fifth output, where
+  // ε = α_i + β_i ln F changes sign inside the range of loads.
+  const auto is_linear = [](std::size_t i) { return i % 5 == 3; };
+  const auto truth = [&](std::size_t i, double F) {
+    const double x = std::log(F), c = 0.3 + 0.01 * double(i), p = 0.7 + 0.02 * double(i % 7), q = -0.03 * double(i % 3);
+    if (is_linear(i)) return 40.0 * (x - 9.9) * (1.0 + 0.1 * double(i % 4));
+    return std::exp(c + p * x + q * x * x);
+  };
+  std::vector<std::vector<double>> solved(refs.size(), std::vector<double>(L.size()));
+  for (std::size_t r = 0; r < refs.size(); ++r)
+    for (std::size_t i = 0; i < L.size(); ++i) solved[r][i] = truth(i, refs[r]);
+  bs.update(solved, L);
+  int linear_positive = 0, linear_negative = 0;
+  for (std::size_t s = 0; s < L.stations(); ++s)
+    for (std::size_t g = 0; g < L.groups(); ++g) {
+      const auto& le = bs.log_strain(s, g);
+      const auto e = bs.strain(s, g);
+      ASSERT_EQ(static_cast<std::size_t>(le.rows()), brackets[g].size());
+      ASSERT_EQ(static_cast<std::size_t>(le.cols()), L.block_size(g));
+      for (std::size_t b = 0; b < brackets[g].size(); ++b)
+        for (std::size_t c = 0; c < L.block_size(g); ++c) {
+          const std::size_t i = L.index(s, g, 0, 0) + c;
+          const double want = truth(i, brackets[g][b]);
+          const auto bi = static_cast<Eigen::Index>(b), ci = static_cast<Eigen::Index>(c);
+          EXPECT_NEAR(e(bi, ci), want, 1e-12 * std::max(1.0, std::fabs(want))) << s << " " << g << " " << b << " " << c;
+          if (want > 0.0) {
+            EXPECT_NEAR(le(bi, ci), std::log(want), 1e-12 * std::max(1.0, std::fabs(std::log(want))));
+          } else {
+            EXPECT_EQ(le(bi, ci), -std::numeric_limits<double>::infinity());
+          }
+          if (is_linear(i)) ++(want > 0.0 ? linear_positive : linear_negative);
+        }
+    }
+  EXPECT_GT(linear_positive, 0);  // the sign change happens inside the spectrum
+  EXPECT_GT(linear_negative, 0);
+  // A bracket at a reference load is that solve, bit for bit (group 0, bracket 1 = reference 0).
+  const auto e = bs.strain(0, 0);
+  for (std::size_t c = 0; c < L.block_size(0); ++c) EXPECT_EQ(e(1, static_cast<Eigen::Index>(c)), solved[0][L.index(0, 0, 0, 0) + c]);
+}
+
+TEST(BracketStrains, RefusesLoadsThatAreNotPositiveOrRepeated) {
+  EXPECT_THROW(engine::BracketStrains({10e3, 10e3}, {{10e3}}), std::invalid_argument);
+  EXPECT_THROW(engine::BracketStrains({10e3, 20e3}, {{0.0}}), std::invalid_argument);
+  EXPECT_THROW(engine::BracketStrains({-1.0, 20e3}, {{15e3}}), std::invalid_argument);
+  EXPECT_THROW(engine::BracketStrains({}, {{15e3}}), std::invalid_argument);
+  const auto L = layout();
+  engine::BracketStrains bs({10e3, 20e3}, {{15e3}, {15e3}});
+  EXPECT_THROW(bs.update({std::vector<double>(L.size())}, L), std::invalid_argument);  // one solve for two loads
+}
+
+}  // namespace
