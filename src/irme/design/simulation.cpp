@@ -315,8 +315,20 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     }
   }
 
-  // ---- Response models, one per reference tyre load, laid out on the first period's structure.
+  // ---- Response models, one per reference tyre load. The response engine lays a model's
+  // wavenumber grid out again when a structure is much stiffer than its layout (equivalent depth
+  // 25 % deeper), so the models are laid out on the stiffest asphalt the run can see: the master
+  // curve at the coldest hour of the first year at one third of the layer, aged to the end of the
+  // life, undamaged (unbound moduli and interfaces of the first period).
   std::vector<std::unique_ptr<engine::GroupResponder>> responders;
+  std::vector<double> E_stiff(A);
+  for (std::size_t a = 0; a < A; ++a) {
+    double T_min = std::numeric_limits<double>::infinity();
+    for (std::int64_t k = 0; k < std::min<std::int64_t>(8760, temps->hours()); ++k) T_min = std::min(T_min, temps->at(k, z_third[a]));
+    const double aged = aging[a].active() ? aging[a].factor(materials::age_months_from_days(double(life_days))) : 1.0;
+    const double lt = materials::pavement_loading_time_s(z_third[a], tr.speed_m_per_s);
+    E_stiff[a] = layers[a].modulus_factor * aged * layers[a].spec.asphalt.master_curve.modulus_MPa(T_min, lt, 0.0);
+  }
 
   // ---- Committed state: each distress model's part.
   struct State {
@@ -473,14 +485,17 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         bond[i] = materials::bond_degree(k[i], set.full_slip_Pa_per_m, set.full_bond_Pa_per_m);
       }
       // Unbound moduli top down at dual-wheel load P (= 2 × tyre load) × the seasonal factor.
-      const auto unbound = [&](double P_dual) {
+      const auto unbound_into = [&](std::vector<double>& Ev, double P_dual) {
         for (std::size_t i = A; i < n; ++i) {
-          const double S = materials::bending_stiffness_Nmm(h, E, bond, i);
-          E[i] = materials::unbound_modulus_MPa(layers[i].spec.unbound, S, P_dual) * materials::seasonal_factor(layers[i].seasonal, doy);
-          Ei[i] = E[i];
-          if (!std::isfinite(E[i]) || !(E[i] > 0.0))
-            throw engine::StepFailure(fmt::format("the modulus of layer \"{}\" is {} MPa", layers[i].spec.name, E[i]));
+          const double S = materials::bending_stiffness_Nmm(h, Ev, bond, i);
+          Ev[i] = materials::unbound_modulus_MPa(layers[i].spec.unbound, S, P_dual) * materials::seasonal_factor(layers[i].seasonal, doy);
+          if (!std::isfinite(Ev[i]) || !(Ev[i] > 0.0))
+            throw engine::StepFailure(fmt::format("the modulus of layer \"{}\" is {} MPa", layers[i].spec.name, Ev[i]));
         }
+      };
+      const auto unbound = [&](double P_dual) {
+        unbound_into(E, P_dual);
+        for (std::size_t i = A; i < n; ++i) Ei[i] = E[i];
       };
       unbound(40e3);
       cp.modulus_MPa = E;
@@ -495,9 +510,14 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         unbound(2.0 * refs[r]);
         const auto st = structure_of(E, k);
         if (responders.size() <= r) {
+          // Laid out on the stiffest asphalt of the run (see E_stiff), so that a colder period
+          // later does not lay the wavenumber grid out again.
+          std::vector<double> El = E;
+          for (std::size_t a = 0; a < A; ++a) El[a] = std::max(E[a], E_stiff[a]);
+          unbound_into(El, 2.0 * refs[r]);
           try {
-            responders.push_back(std::make_unique<engine::GroupResponder>(st, stations, geometry, offsets, refs[r], tr.geometry.tyre_pressure_Pa,
-                                                                          p.numerics.kernel_order));
+            responders.push_back(std::make_unique<engine::GroupResponder>(structure_of(El, k), stations, geometry, offsets, refs[r],
+                                                                          tr.geometry.tyre_pressure_Pa, p.numerics.kernel_order));
           } catch (const InputError& e) {
             throw InputError(e.where(), std::string("in the strain model of the design run, computed from the project: ") + e.message());
           }
