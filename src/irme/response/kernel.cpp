@@ -2,62 +2,109 @@
 // See irme/response/detail/kernel.hpp for the formulation.
 #include "irme/response/detail/kernel.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <memory>
+#include <type_traits>
 #include <utility>
 
 namespace irme::response::detail {
 namespace {
 
-using Col = std::array<double, 4>;
+// The kernel is written once for a lane type V: double (one wavenumber) or v4d (four
+// wavenumbers in the lanes of a GCC/Clang vector). Every lane performs the scalar code's
+// operations in the scalar code's order (branches become per-lane selects that pick the value
+// the branch would have computed; no FMA), so a wavenumber's amplitudes are the same to the
+// last bit whichever way it is solved.
+typedef double v4d __attribute__((vector_size(32)));
+typedef long long v4l __attribute__((vector_size(32)));
+
+[[gnu::always_inline]] inline double lane_abs(double x) { return std::fabs(x); }
+[[gnu::always_inline]] inline v4d lane_abs(v4d x) {
+  v4l b;
+  std::memcpy(&b, &x, sizeof b);
+  b &= 0x7fffffffffffffffLL;
+  std::memcpy(&x, &b, sizeof x);
+  return x;
+}
+[[gnu::always_inline]] inline double pick(bool m, double a, double b) { return m ? a : b; }
+template <class Mask>
+[[gnu::always_inline]] inline v4d pick(Mask m, v4d a, v4d b) {
+  return m ? a : b;
+}
+template <class V>
+[[gnu::always_inline]] inline V splat(double x) {
+  if constexpr (std::is_same_v<V, double>) return x;
+  else return V{x, x, x, x};
+}
+
+template <class V>
+using Col = std::array<V, 4>;
 
 // Applies the upper/lower interface operators C_u, C_l to a state column [Û, V̂, S, T].
-inline Col apply_upper(const KernelLayer& L, double khat, const Col& v) {
+template <class V>
+[[gnu::always_inline]] inline Col<V> apply_upper(const KernelLayer& L, V khat, const Col<V>& v) {
   if (L.bonded) return v;
-  const double s = 1.0 / (1.0 + khat);
+  const V s = 1.0 / (1.0 + khat);
   return {v[0], v[2], v[3], s * khat * v[1]};
 }
-inline Col apply_lower(const KernelLayer& L, double khat, const Col& v) {
+template <class V>
+[[gnu::always_inline]] inline Col<V> apply_lower(const KernelLayer& L, V khat, const Col<V>& v) {
   if (L.bonded) return {-v[0], -v[1], -v[2], -v[3]};
-  const double s = 1.0 / (1.0 + khat);
+  const V s = 1.0 / (1.0 + khat);
   return {-v[0], -v[2], -v[3], s * (v[3] - khat * v[1])};
 }
 
-// Solves M·X = B for 4×4 M (row-major, destroyed) and 4×2 B (overwritten by X), partial pivoting.
-// The loops are unrolled (fixed sizes; the same operations in the same order).
-inline void solve4x2(double M[4][4], double B[4][2]) {
-  double inv_diag[4];
+// Solves M·X = B for 4×4 M (row-major, destroyed) and 4×2 B (overwritten by X), partial
+// pivoting (per lane: the first row with the largest magnitude; a zero multiplier leaves its row).
+template <class V>
+[[gnu::always_inline]] inline void solve4x2(V M[4][4], V B[4][2]) {
+  V inv_diag[4];
   #pragma GCC unroll 4
   for (int c = 0; c < 4; ++c) {
-    int p = c;
-    double best = std::fabs(M[c][c]);
+    V p = splat<V>(c);
+    V best = lane_abs(M[c][c]);
     #pragma GCC unroll 4
     for (int r = c + 1; r < 4; ++r) {
-      const double v = std::fabs(M[r][c]);
-      if (v > best) { best = v; p = r; }
+      const V v = lane_abs(M[r][c]);
+      const auto larger = v > best;
+      best = pick(larger, v, best);
+      p = pick(larger, splat<V>(r), p);
     }
-    if (p != c) {
+    #pragma GCC unroll 4
+    for (int r = c + 1; r < 4; ++r) {
+      const auto swap = p == splat<V>(r);
       #pragma GCC unroll 4
-      for (int k = 0; k < 4; ++k) std::swap(M[c][k], M[p][k]);
-      std::swap(B[c][0], B[p][0]);
-      std::swap(B[c][1], B[p][1]);
+      for (int k = 0; k < 4; ++k) {
+        const V a = M[c][k];
+        M[c][k] = pick(swap, M[r][k], a);
+        M[r][k] = pick(swap, a, M[r][k]);
+      }
+      #pragma GCC unroll 2
+      for (int j = 0; j < 2; ++j) {
+        const V a = B[c][j];
+        B[c][j] = pick(swap, B[r][j], a);
+        B[r][j] = pick(swap, a, B[r][j]);
+      }
     }
-    const double inv = 1.0 / M[c][c];
+    const V inv = 1.0 / M[c][c];
     inv_diag[c] = inv;
     #pragma GCC unroll 4
     for (int r = c + 1; r < 4; ++r) {
-      const double f = M[r][c] * inv;
-      if (f == 0.0) continue;
+      const V f = M[r][c] * inv;
+      const auto zero = f == 0.0;
       #pragma GCC unroll 4
-      for (int k = c + 1; k < 4; ++k) M[r][k] -= f * M[c][k];
-      B[r][0] -= f * B[c][0];
-      B[r][1] -= f * B[c][1];
+      for (int k = c + 1; k < 4; ++k) M[r][k] = pick(zero, M[r][k], M[r][k] - f * M[c][k]);
+      B[r][0] = pick(zero, B[r][0], B[r][0] - f * B[c][0]);
+      B[r][1] = pick(zero, B[r][1], B[r][1] - f * B[c][1]);
     }
   }
   #pragma GCC unroll 4
   for (int c = 3; c >= 0; --c) {
-    #pragma GCC unroll 4
+    #pragma GCC unroll 2
     for (int j = 0; j < 2; ++j) {
-      double s = B[c][j];
+      V s = B[c][j];
       #pragma GCC unroll 4
       for (int k = c + 1; k < 4; ++k) s -= M[c][k] * B[k][j];
       B[c][j] = s * inv_diag[c];
@@ -65,45 +112,37 @@ inline void solve4x2(double M[4][4], double B[4][2]) {
   }
 }
 
-}  // namespace
-
-void solve_kernel(double m, const std::vector<KernelLayer>& layers, const double* exp_mh,
-                  std::vector<LayerAmplitudes>& out, std::vector<double>& work) {
+// The kernel at the lanes' wavenumbers m: exp_mh(i) = e^{-m h_i} of finite layer i; RD holds
+// R_i, D_i (8 values) per interface; amps(i) receives layer i's {d1, d2, u1, u2}.
+template <class V, class Stored, class Exp, class Out>
+[[gnu::always_inline]] inline void kernel_lanes(V m, const std::vector<KernelLayer>& layers, Exp exp_mh, Stored* RD_all, Out amps) {
   const std::size_t n = layers.size();
-  out.resize(n);
-  // Per interface i (0..n-2): R_i (2×2) then D_i (2×2) = 8 doubles.
-  work.resize(8 * (n > 0 ? n - 1 : 0) + 8);
   // W: the state at the top of layer i+1 per unit downgoing amplitude (4×2), columns.
-  Col W0, W1;
+  Col<V> W0, W1;
   {
     const KernelLayer& L = layers[n - 1];
     const double r = L.rho, nu = L.nu, q = 1.0 - 2.0 * nu;
-    W0 = {-r, -r, 1.0, 1.0};
-    W1 = {-2.0 * r * q, r, q, -2.0 * nu};
+    W0 = {splat<V>(-r), splat<V>(-r), splat<V>(1.0), splat<V>(1.0)};
+    W1 = {splat<V>(-2.0 * r * q), splat<V>(r), splat<V>(q), splat<V>(-2.0 * nu)};
   }
   for (std::size_t ii = n - 1; ii-- > 0;) {
     const KernelLayer& L = layers[ii];
     const double r = L.rho, nu = L.nu, q = 1.0 - 2.0 * nu;
-    const double e = exp_mh[ii], x = m * L.h;
-    double* RD = work.data() + 8 * ii;
-    if (e < 1e-20) {
-      // The layer is opaque at this wavenumber (e^{-mh} below 1e-20): no wave crosses it, R = D = 0
-      // to that relative precision, and the state at its top is that of its downgoing modes.
-      for (int k = 0; k < 8; ++k) RD[k] = 0.0;
-      W0 = {-r, -r, 1.0, 1.0};
-      W1 = {-2.0 * r * q, r, q, -2.0 * nu};
-      continue;
-    }
-    const double khat = L.bonded ? 0.0 : L.k_over_2Gref / m;
+    const V e = exp_mh(ii), x = m * L.h;
+    Stored* RD = RD_all + 8 * ii;
+    // The layer is opaque at this wavenumber where e^{-mh} < 1e-20: no wave crosses it, R = D = 0
+    // to that relative precision, and the state at its top is that of its downgoing modes.
+    const auto opaque = e < 1e-20;
+    const V khat = L.bonded ? V{} : L.k_over_2Gref / m;
     // Bottom of layer ii: downgoing modes (A^b) and upgoing modes (B^b).
-    const Col Ab1 = {-r * e, -r * e, e, e};
-    const Col Ab2 = {r * (-x - 2.0 * q) * e, r * (1.0 - x) * e, (q + x) * e, (x - 2.0 * nu) * e};
-    const Col Bb3 = {-r, r, -1.0, 1.0};
-    const Col Bb4 = {-2.0 * r * q, -r, -q, -2.0 * nu};
-    const Col c0 = apply_upper(L, khat, Bb3), c1 = apply_upper(L, khat, Bb4);
-    const Col c2 = apply_lower(L, khat, W0), c3 = apply_lower(L, khat, W1);
-    const Col b0 = apply_upper(L, khat, Ab1), b1 = apply_upper(L, khat, Ab2);
-    double M[4][4], B[4][2];
+    const Col<V> Ab1 = {-r * e, -r * e, e, e};
+    const Col<V> Ab2 = {r * (-x - 2.0 * q) * e, r * (1.0 - x) * e, (q + x) * e, (x - 2.0 * nu) * e};
+    const Col<V> Bb3 = {splat<V>(-r), splat<V>(r), splat<V>(-1.0), splat<V>(1.0)};
+    const Col<V> Bb4 = {splat<V>(-2.0 * r * q), splat<V>(-r), splat<V>(-q), splat<V>(-2.0 * nu)};
+    const Col<V> c0 = apply_upper(L, khat, Bb3), c1 = apply_upper(L, khat, Bb4);
+    const Col<V> c2 = apply_lower(L, khat, W0), c3 = apply_lower(L, khat, W1);
+    const Col<V> b0 = apply_upper(L, khat, Ab1), b1 = apply_upper(L, khat, Ab2);
+    V M[4][4], B[4][2];
     for (int k = 0; k < 4; ++k) {
       M[k][0] = c0[k];
       M[k][1] = c1[k];
@@ -113,37 +152,79 @@ void solve_kernel(double m, const std::vector<KernelLayer>& layers, const double
       B[k][1] = -b1[k];
     }
     solve4x2(M, B);
-    RD[0] = B[0][0]; RD[1] = B[0][1]; RD[2] = B[1][0]; RD[3] = B[1][1];  // R
-    RD[4] = B[2][0]; RD[5] = B[2][1]; RD[6] = B[3][0]; RD[7] = B[3][1];  // D
-    // W at the top of layer ii: A^t + B^t·R.
-    const Col At1 = {-r, -r, 1.0, 1.0};
-    const Col At2 = {-2.0 * r * q, r, q, -2.0 * nu};
-    const Col Bt3 = {-r * e, r * e, -e, e};
-    const Col Bt4 = {r * (-x - 2.0 * q) * e, -r * (1.0 - x) * e, (-q - x) * e, (x - 2.0 * nu) * e};
+    const V zero{};
+    RD[0] = pick(opaque, zero, B[0][0]); RD[1] = pick(opaque, zero, B[0][1]);  // R
+    RD[2] = pick(opaque, zero, B[1][0]); RD[3] = pick(opaque, zero, B[1][1]);
+    RD[4] = pick(opaque, zero, B[2][0]); RD[5] = pick(opaque, zero, B[2][1]);  // D
+    RD[6] = pick(opaque, zero, B[3][0]); RD[7] = pick(opaque, zero, B[3][1]);
+    // W at the top of layer ii: A^t + B^t·R (opaque: A^t).
+    const Col<V> At1 = {splat<V>(-r), splat<V>(-r), splat<V>(1.0), splat<V>(1.0)};
+    const Col<V> At2 = {splat<V>(-2.0 * r * q), splat<V>(r), splat<V>(q), splat<V>(-2.0 * nu)};
+    const Col<V> Bt3 = {-r * e, r * e, -e, e};
+    const Col<V> Bt4 = {r * (-x - 2.0 * q) * e, -r * (1.0 - x) * e, (-q - x) * e, (x - 2.0 * nu) * e};
     for (int k = 0; k < 4; ++k) {
-      W0[k] = At1[k] + Bt3[k] * RD[0] + Bt4[k] * RD[2];
-      W1[k] = At2[k] + Bt3[k] * RD[1] + Bt4[k] * RD[3];
+      W0[k] = pick(opaque, At1[k], At1[k] + Bt3[k] * RD[0] + Bt4[k] * RD[2]);
+      W1[k] = pick(opaque, At2[k], At2[k] + Bt3[k] * RD[1] + Bt4[k] * RD[3]);
     }
   }
   // Surface: S = −1, T = 0.
-  const double a11 = W0[2], a12 = W1[2], a21 = W0[3], a22 = W1[3];
-  const double det = a11 * a22 - a12 * a21;
-  double d1 = -a22 / det, d2 = a21 / det;
+  const V a11 = W0[2], a12 = W1[2], a21 = W0[3], a22 = W1[3];
+  const V det = a11 * a22 - a12 * a21;
+  V d1 = -a22 / det, d2 = a21 / det;
   for (std::size_t i = 0; i < n; ++i) {
-    LayerAmplitudes& A = out[i];
-    A.d1 = d1;
-    A.d2 = d2;
     if (i + 1 < n) {
-      const double* RD = work.data() + 8 * i;
-      A.u1 = RD[0] * d1 + RD[1] * d2;
-      A.u2 = RD[2] * d1 + RD[3] * d2;
-      const double n1 = RD[4] * d1 + RD[5] * d2;
-      const double n2 = RD[6] * d1 + RD[7] * d2;
+      const Stored* RD = RD_all + 8 * i;
+      amps(i, d1, d2, RD[0] * d1 + RD[1] * d2, RD[2] * d1 + RD[3] * d2);
+      const V n1 = RD[4] * d1 + RD[5] * d2;
+      const V n2 = RD[6] * d1 + RD[7] * d2;
       d1 = n1;
       d2 = n2;
     } else {
-      A.u1 = A.u2 = 0.0;
+      amps(i, d1, d2, V{}, V{});
     }
+  }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__ELF__)
+#define IRME_KERNEL_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define IRME_KERNEL_CLONES
+#endif
+
+// Four wavenumbers m[0..3] in the lanes; out[l * n + i] for lane l and layer i.
+IRME_KERNEL_CLONES void kernel_four(const double* m, const std::vector<KernelLayer>& layers, const double* exp_mh, std::size_t nf,
+                                    LayerAmplitudes* out, v4d* RD) {
+  const std::size_t n = layers.size();
+  v4d mv;
+  std::memcpy(&mv, m, sizeof mv);
+  const auto exp_of = [&](std::size_t i) __attribute__((always_inline)) { return v4d{exp_mh[i], exp_mh[nf + i], exp_mh[2 * nf + i], exp_mh[3 * nf + i]}; };
+  const auto store = [&](std::size_t i, v4d d1, v4d d2, v4d u1, v4d u2) __attribute__((always_inline)) {
+    for (int l = 0; l < 4; ++l) out[std::size_t(l) * n + i] = {d1[l], d2[l], u1[l], u2[l]};
+  };
+  kernel_lanes<v4d>(mv, layers, exp_of, RD, store);
+}
+
+}  // namespace
+
+void solve_kernel(double m, const std::vector<KernelLayer>& layers, const double* exp_mh,
+                  std::vector<LayerAmplitudes>& out, std::vector<double>& work) {
+  const std::size_t n = layers.size();
+  out.resize(n);
+  work.resize(8 * n);
+  const auto store = [&](std::size_t i, double d1, double d2, double u1, double u2) { out[i] = {d1, d2, u1, u2}; };
+  kernel_lanes<double>(m, layers, [&](std::size_t i) { return exp_mh[i]; }, work.data(), store);
+}
+
+void solve_kernels(const double* m, std::size_t count, const std::vector<KernelLayer>& layers, const double* exp_mh,
+                   LayerAmplitudes* out, std::vector<double>& work) {
+  const std::size_t n = layers.size(), nf = n - 1;
+  const auto RD = std::make_unique<v4d[]>(8 * n);  // array new: aligned to the vector
+  std::size_t j = 0;
+  for (; j + 4 <= count; j += 4) kernel_four(m + j, layers, exp_mh + j * nf, nf, out + j * n, RD.get());
+  std::vector<LayerAmplitudes> one;
+  for (; j < count; ++j) {
+    solve_kernel(m[j], layers, exp_mh + j * nf, one, work);
+    std::copy(one.begin(), one.end(), out + j * n);
   }
 }
 

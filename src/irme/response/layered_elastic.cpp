@@ -477,15 +477,12 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
   // Homogeneous half-space of the top layer at the surface (subtracted for surface stations).
   const double nu0 = s.layers[0].poisson, q0 = 1.0 - 2.0 * nu0;
   const KernelValues hs{2.0 * (1.0 - nu0), -q0, -1.0, 0.0, -(1.0 + 2.0 * nu0), -q0};
-  const std::size_t N = km.size(), nf = thickness.size(), ns = stations.size();
+  const std::size_t N = km.size(), ns = stations.size();
 
   // The kernel's amplitudes at every node, then each station's values over its own node ranges
   // (station-major: no per-node test of which stations need the node).
   all_amps.resize(N * n_layers);
-  for (std::size_t j = 0; j < N; ++j) {
-    detail::solve_kernel(km[j], klayers, exp_mh.data() + j * nf, amps, work);
-    std::copy(amps.begin(), amps.end(), all_amps.begin() + static_cast<std::ptrdiff_t>(j * n_layers));
-  }
+  detail::solve_kernels(km.data(), N, klayers, exp_mh.data(), all_amps.data(), work);
   for (std::size_t sid = 0; sid < ns; ++sid) {
     const Station& st = stations[sid];
     if (!st.integrates) continue;

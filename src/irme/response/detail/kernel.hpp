@@ -50,6 +50,12 @@ struct LayerAmplitudes {
 void solve_kernel(double m, const std::vector<KernelLayer>& layers, const double* exp_mh,
                   std::vector<LayerAmplitudes>& out, std::vector<double>& work);
 
+// The same at `count` wavenumbers m[0..count), four at a time in vector lanes (bit for bit the
+// amplitudes solve_kernel gives each): exp_mh[j·(n−1) + i] = e^{-m_j h_i}; writes
+// out[j·n + i] for wavenumber j and layer i (n = layers.size()).
+void solve_kernels(const double* m, std::size_t count, const std::vector<KernelLayer>& layers, const double* exp_mh,
+                   LayerAmplitudes* out, std::vector<double>& work);
+
 // Evaluates the state in layer `layer` at local coordinates σ = m·(z − z_top) and, for finite
 // layers, t = m·(z_bottom − z), with e_s = e^{-σ}, e_t = e^{-t}.
 inline KernelValues evaluate_modes(const KernelLayer& L, const LayerAmplitudes& a, bool finite,
