@@ -100,6 +100,78 @@ IRME_DOT_CLONES void dot_vertical(const double* vS, const double* vSig, const do
   out[1] = (c[0] + c[1]) + (c[2] + c[3]);
 }
 
+// One station's kernel values at wavenumber nodes (see ResponseModel::Impl::run): the
+// amplitudes of its layer (minus the top layer's half-space for a residual station), the modes at
+// its local coordinates, the surface's half-space subtracted, stored at out[q·N + j] for the
+// quantities q some pair integrates. Four nodes at a time in vector lanes, each lane doing the
+// one-node operations in their order (the same values to the last bit).
+struct StationNodes {
+  const detail::KernelLayer* layer_material;
+  const detail::LayerAmplitudes* amps;  // [node · n_layers + layer]
+  std::size_t n_layers, layer;
+  bool finite, residual, surface;
+  double nu0;
+  detail::KernelValues hs;  // the top layer's homogeneous half-space at the surface
+  const double *km, *es, *et;  // es, et: this station's e^{-σ}, e^{-t} per node
+  double sigma_len, t_len;
+  std::size_t N;
+  bool store_uv, store_tg;
+  double* out;
+};
+
+template <class Lane>
+[[gnu::always_inline]] inline void station_nodes(const StationNodes& s, std::size_t j) {
+  constexpr std::size_t L = sizeof(Lane) / sizeof(double);
+  Lane m, es, et, d1, d2, u1, u2;
+  std::memcpy(&m, s.km + j, sizeof m);
+  std::memcpy(&es, s.es + j, sizeof es);
+  std::memcpy(&et, s.et + j, sizeof et);
+  double a[4][L];
+  for (std::size_t l = 0; l < L; ++l) {
+    const detail::LayerAmplitudes& am = s.amps[(j + l) * s.n_layers + s.layer];
+    a[0][l] = am.d1;
+    a[1][l] = am.d2;
+    a[2][l] = am.u1;
+    a[3][l] = am.u2;
+  }
+  std::memcpy(&d1, a[0], sizeof d1);
+  std::memcpy(&d2, a[1], sizeof d2);
+  std::memcpy(&u1, a[2], sizeof u1);
+  std::memcpy(&u2, a[3], sizeof u2);
+  if (s.residual) {
+    // Minus the homogeneous half-space of the top layer's material (d1 = −2ν, d2 = −1).
+    d1 += 2.0 * s.nu0;
+    d2 += 1.0;
+  }
+  auto v = detail::evaluate_modes<Lane>(*s.layer_material, d1, d2, u1, u2, s.finite, m * s.sigma_len, es, m * s.t_len, et);
+  if (s.surface) {
+    v.U -= s.hs.U;  // ρ_0 = 1
+    v.V -= s.hs.V;
+    v.S = Lane{};  // the boundary conditions S = −1, T = 0 hold exactly for both
+    v.T = Lane{};
+    v.Sigma -= s.hs.Sigma;
+    v.gp -= s.hs.gp;
+  }
+  double* out = s.out + j;
+  const std::size_t N = s.N;
+  if (s.store_uv) {
+    std::memcpy(out, &v.U, sizeof v.U);
+    std::memcpy(out + N, &v.V, sizeof v.V);
+  }
+  std::memcpy(out + 2 * N, &v.S, sizeof v.S);
+  std::memcpy(out + 4 * N, &v.Sigma, sizeof v.Sigma);
+  if (s.store_tg) {
+    std::memcpy(out + 3 * N, &v.T, sizeof v.T);
+    std::memcpy(out + 5 * N, &v.gp, sizeof v.gp);
+  }
+}
+
+IRME_DOT_CLONES void station_values(const StationNodes& s, std::size_t first, std::size_t count) {
+  std::size_t j = first;
+  for (; j + 4 <= first + count; j += 4) station_nodes<v4d>(s, j);
+  for (; j < first + count; ++j) station_nodes<double>(s, j);
+}
+
 // Odemark equivalent depth of the structure on the half-space's modulus.
 double equivalent_depth(const Structure& s) {
   const double En = s.layers.back().modulus_Pa;
@@ -491,38 +563,11 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
     // Only the values some pair integrates are stored (U, V: displacements; T, g': not for
     // vertical-only stations).
     const bool store_uv = options.displacements, store_tg = !st.vertical_only;
-    const std::size_t seg_first[2] = {st.f_node, st.g_node}, seg_count[2] = {st.f_nodes, st.g_nodes};
-    for (int seg = 0; seg < 2; ++seg) {
-      for (std::size_t j = seg_first[seg]; j < seg_first[seg] + seg_count[seg]; ++j) {
-        const double m = km[j];
-        LayerAmplitudes am = all_amps[j * n_layers + st.layer];
-        if (st.residual) {
-          // Minus the homogeneous half-space of the top layer's material (d1 = −2ν, d2 = −1).
-          am.d1 += 2.0 * nu0;
-          am.d2 += 1.0;
-        }
-        KernelValues v = detail::evaluate_modes(kl, am, finite, m * st.sigma_len, es[sid * N + j], m * st.t_len, et[sid * N + j]);
-        if (st.surface) {
-          v.U -= hs.U;  // ρ_0 = 1
-          v.V -= hs.V;
-          v.S = 0.0;  // the boundary conditions S = −1, T = 0 hold exactly for both
-          v.T = 0.0;
-          v.Sigma -= hs.Sigma;
-          v.gp -= hs.gp;
-        }
-        double* out = values.data() + sid * 6 * N + j;
-        if (store_uv) {
-          out[0] = v.U;
-          out[N] = v.V;
-        }
-        out[2 * N] = v.S;
-        out[4 * N] = v.Sigma;
-        if (store_tg) {
-          out[3 * N] = v.T;
-          out[5 * N] = v.gp;
-        }
-      }
-    }
+    const StationNodes sn{&kl, all_amps.data(), n_layers, st.layer, finite, st.residual, st.surface, nu0, hs,
+                          km.data(), es.data() + sid * N, et.data() + sid * N, st.sigma_len, st.t_len, N,
+                          store_uv, store_tg, values.data() + sid * 6 * N};
+    station_values(sn, st.f_node, st.f_nodes);
+    station_values(sn, st.g_node, st.g_nodes);
   }
 
   out.resize(points.size());

@@ -34,9 +34,12 @@ struct KernelLayer {
 };
 
 // Values of the six scaled quantities at one station for one wavenumber.
-struct KernelValues {
-  double U = 0, V = 0, S = 0, T = 0, Sigma = 0, gp = 0;
+// (Lane = double, or a vector of wavenumbers in lanes.)
+template <class Lane>
+struct KernelValuesOf {
+  Lane U{}, V{}, S{}, T{}, Sigma{}, gp{};
 };
+using KernelValues = KernelValuesOf<double>;
 
 // Amplitudes of the four modes in every layer, for one wavenumber (the half-space has only
 // d; its u is zero).
@@ -58,11 +61,12 @@ void solve_kernels(const double* m, std::size_t count, const std::vector<KernelL
 
 // Evaluates the state in layer `layer` at local coordinates σ = m·(z − z_top) and, for finite
 // layers, t = m·(z_bottom − z), with e_s = e^{-σ}, e_t = e^{-t}.
-inline KernelValues evaluate_modes(const KernelLayer& L, const LayerAmplitudes& a, bool finite,
-                                   double sig, double es, double t, double et) {
+template <class Lane>
+inline KernelValuesOf<Lane> evaluate_modes(const KernelLayer& L, Lane d1, Lane d2, Lane u1, Lane u2, bool finite, Lane sig, Lane es,
+                                        Lane t, Lane et) {
   const double r = L.rho, nu = L.nu, q = 1.0 - 2.0 * nu;
-  KernelValues v;
-  const double A = a.d1 * es, B = a.d2 * es;  // downgoing
+  KernelValuesOf<Lane> v;
+  const Lane A = d1 * es, B = d2 * es;  // downgoing
   // mode 1: [Û,V̂,S,T,Σ,g'] = E·[−ρ, −ρ, 1, 1, −1, −1]
   // mode 2: E·[ρ(−σ − 2q), ρ(1 − σ), q + σ, σ − 2ν, 1 + 4ν − σ, 1 − σ]
   v.U = r * (-A + B * (-sig - 2.0 * q));
@@ -72,7 +76,7 @@ inline KernelValues evaluate_modes(const KernelLayer& L, const LayerAmplitudes& 
   v.Sigma = -A + B * (1.0 + 4.0 * nu - sig);
   v.gp = -A + B * (1.0 - sig);
   if (finite) {
-    const double C = a.u1 * et, D = a.u2 * et;  // upgoing
+    const Lane C = u1 * et, D = u2 * et;  // upgoing
     // mode 3: E·[−ρ, ρ, −1, 1, 1, 1]
     // mode 4: E·[ρ(−t − 2q), −ρ(1 − t), −q − t, t − 2ν, −(1 + 4ν − t), −(1 − t)]
     v.U += r * (-C + D * (-t - 2.0 * q));
@@ -83,6 +87,10 @@ inline KernelValues evaluate_modes(const KernelLayer& L, const LayerAmplitudes& 
     v.gp += C - D * (1.0 - t);
   }
   return v;
+}
+inline KernelValues evaluate_modes(const KernelLayer& L, const LayerAmplitudes& a, bool finite,
+                                   double sig, double es, double t, double et) {
+  return evaluate_modes<double>(L, a.d1, a.d2, a.u1, a.u2, finite, sig, es, t, et);
 }
 
 }  // namespace irme::response::detail
