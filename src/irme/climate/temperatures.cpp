@@ -162,9 +162,8 @@ TemperatureHistory compute_temperatures(const std::vector<ThermalLayer>& layers,
     Vsel.row(static_cast<Eigen::Index>(r)) = model.node_row(kept[interior[r]]);
   }
   Eigen::VectorXd sel(Vsel.rows());
-  auto store = [&](std::size_t h) {
-    if (!wanted(h)) return;
-    double* out = values.data() + (next_row++) * nd;
+  // The temperatures of the current state at the reported depths.
+  const auto row_of_state = [&](double* out) {
     sel.noalias() = Vsel * T.modes;
     for (std::size_t d = 0; d < nd; ++d) out[d] = kept[d] == 0 ? T.surface_C : T_deep;
     for (std::size_t r = 0; r < interior.size(); ++r) out[interior[r]] = sel(static_cast<Eigen::Index>(r));
@@ -188,24 +187,28 @@ TemperatureHistory compute_temperatures(const std::vector<ThermalLayer>& layers,
   }
   for (std::size_t s = 0; s < spin; ++s) step(s);
   const bool reuse = options.periodic_tolerance_C >= 0.0 && hours > P;
-  std::vector<ConductionState> cycle;  // the states at the end of each hour of the current cycle
-  if (reuse) cycle.resize(P);
+  std::vector<double> cycle;  // the reported temperatures of each hour of the current cycle (P × nd)
+  if (reuse) cycle.resize(P * nd);
   ConductionState cycle_start = T;
   std::size_t stepped = hours;
   for (std::size_t h = 0; h < hours; ++h) {
     step(h);
-    store(h);
-    if (!reuse) continue;
+    if (!reuse) {
+      if (wanted(h)) row_of_state(values.data() + (next_row++) * nd);
+      continue;
+    }
     const std::size_t c = h % P;
-    cycle[c] = T;
+    double* row = cycle.data() + c * nd;
+    row_of_state(row);
+    if (wanted(h)) std::copy(row, row + nd, values.data() + (next_row++) * nd);
     if (c + 1 < P) continue;
     const double change = std::max((model.node_temperatures(T) - model.node_temperatures(cycle_start)).cwiseAbs().maxCoeff(),
                                    std::fabs(T.surface_C - cycle_start.surface_C));
     if (change <= options.periodic_tolerance_C) {
       for (std::size_t k = h + 1; k < hours; ++k) {
         if (!wanted(k)) continue;
-        T = cycle[k % P];
-        store(k);
+        const double* from = cycle.data() + (k % P) * nd;
+        std::copy(from, from + nd, values.data() + (next_row++) * nd);
       }
       stepped = h + 1;
       break;
