@@ -45,7 +45,7 @@ TEST(BracketStrains, InterpolationIsExactForPolynomialsInLogLoadAndTheLinearBran
   int linear_positive = 0, linear_negative = 0;
   for (std::size_t s = 0; s < L.stations(); ++s)
     for (std::size_t g = 0; g < L.groups(); ++g) {
-      const auto& le = bs.log_strain(s, g);
+      const auto le = bs.log_strain(s, g);
       const auto e = bs.strain(s, g);
       ASSERT_EQ(static_cast<std::size_t>(le.rows()), brackets[g].size());
       ASSERT_EQ(static_cast<std::size_t>(le.cols()), L.block_size(g));

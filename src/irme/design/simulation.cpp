@@ -569,7 +569,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         for (std::size_t g = 0; g < G; ++g) {
           const double passes_g = day_trucks * passes[per][g];
           if (!(passes_g > 0.0)) continue;
-          const auto& le = brackets.log_strain(sl.station, g);
+          const auto le = brackets.log_strain(sl.station, g);
           N_eq += passes_g * weighted_sum(g, (le > -inf).select((inv_k * (le - log_ref)).exp(), 0.0));
         }
         const double e1 = materials::mepdg_asphalt_plastic_strain_after(law, sl.kz, kRutReferenceStrain, T_sub[j], s.eps_p[j], N_eq);

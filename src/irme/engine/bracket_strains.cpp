@@ -59,61 +59,69 @@ void BracketStrains::update(const std::vector<std::vector<double>>& solved, cons
   if (solved.size() != R || layout.groups() != groups_) throw std::invalid_argument("BracketStrains::update: solves and layout do not match");
   for (const auto& v : solved)
     if (v.size() != layout.size()) throw std::invalid_argument("BracketStrains::update: a solve has the wrong size");
+  const std::size_t S = layout.stations();
   if (blocks_.empty()) {
-    for (std::size_t s = 0; s < layout.stations(); ++s)
-      for (std::size_t g = 0; g < groups_; ++g) blocks_.push_back({layout.index(s, g, 0, 0), layout.block_size(g), {}});
-    log_.resize(blocks_.size());
+    for (std::size_t g = 0; g < groups_; ++g) width_.push_back(layout.block_size(g));
+    for (std::size_t s = 0; s < S; ++s)
+      for (std::size_t g = 0; g < groups_; ++g) blocks_.push_back({layout.index(s, g, 0, 0), {}});
+    L_.resize(groups_);
+    log_.resize(groups_);
   }
   solved_ = &solved;
-  const auto Ri = static_cast<Eigen::Index>(R);
-  Eigen::MatrixXd L;
-  for (std::size_t k = 0; k < blocks_.size(); ++k) {
-    Block& blk = blocks_[k];
-    const std::size_t g = k % groups_;
-    const auto M = static_cast<Eigen::Index>(blk.size);
-    // The reference log strains (0 where not positive: those outputs are redone below).
-    L.resize(Ri, M);
-    blk.linear.clear();
-    for (std::size_t r = 0; r < R; ++r) {
-      const Eigen::Map<const Eigen::ArrayXd> e(solved[r].data() + blk.offset, M);
-      L.row(static_cast<Eigen::Index>(r)) = (e > 0.0).select(e, 1.0).log().matrix().transpose();
+  for (std::size_t g = 0; g < groups_; ++g) {
+    const std::size_t M = width_[g];
+    // The reference log strains, the stations side by side (0 where a strain is not positive:
+    // those outputs are redone below).
+    Eigen::MatrixXd& L = L_[g];
+    L.resize(static_cast<Eigen::Index>(R), static_cast<Eigen::Index>(S * M));
+    for (std::size_t s = 0; s < S; ++s) {
+      Block& blk = blocks_[s * groups_ + g];
+      blk.linear.clear();
+      for (std::size_t c = 0; c < M; ++c) {
+        bool positive = true;
+        for (std::size_t r = 0; r < R; ++r) {
+          const double e = solved[r][blk.offset + c];
+          positive = positive && e > 0.0;
+          L(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(s * M + c)) = e > 0.0 ? std::log(e) : 0.0;
+        }
+        if (!positive) blk.linear.push_back(c);
+      }
     }
-    for (Eigen::Index c = 0; c < M; ++c) {
-      bool positive = true;
-      for (std::size_t r = 0; r < R; ++r) positive = positive && solved[r][blk.offset + static_cast<std::size_t>(c)] > 0.0;
-      if (!positive) blk.linear.push_back(static_cast<std::size_t>(c));
-    }
-    Eigen::ArrayXXd& out = log_[k];
+    Eigen::ArrayXXd& out = log_[g];
     out = (weights_[g] * L).array();
     const auto& exact = exact_[g];
     for (std::size_t b = 0; b < exact.size(); ++b)
       if (exact[b] >= 0) out.row(static_cast<Eigen::Index>(b)) = L.row(exact[b]).array();
-    for (const std::size_t c : blk.linear) {
-      const auto ci = static_cast<Eigen::Index>(c);
-      for (std::size_t b = 0; b < exact.size(); ++b) {
-        const auto bi = static_cast<Eigen::Index>(b);
-        double e = 0.0;
-        if (exact[b] >= 0) {
-          e = solved[static_cast<std::size_t>(exact[b])][blk.offset + c];
-        } else {
-          for (std::size_t r = 0; r < R; ++r) e += weights_[g](bi, static_cast<Eigen::Index>(r)) * solved[r][blk.offset + c];
+    for (std::size_t s = 0; s < S; ++s) {
+      const Block& blk = blocks_[s * groups_ + g];
+      for (const std::size_t c : blk.linear) {
+        const auto ci = static_cast<Eigen::Index>(s * M + c);
+        for (std::size_t b = 0; b < exact.size(); ++b) {
+          const auto bi = static_cast<Eigen::Index>(b);
+          double e = 0.0;
+          if (exact[b] >= 0) {
+            e = solved[static_cast<std::size_t>(exact[b])][blk.offset + c];
+          } else {
+            for (std::size_t r = 0; r < R; ++r) e += weights_[g](bi, static_cast<Eigen::Index>(r)) * solved[r][blk.offset + c];
+          }
+          out(bi, ci) = e > 0.0 ? std::log(e) : -kInf;
         }
-        out(bi, ci) = e > 0.0 ? std::log(e) : -kInf;
       }
     }
   }
 }
 
 Eigen::ArrayXXd BracketStrains::strain(std::size_t station, std::size_t group) const {
-  const std::size_t k = station * groups_ + group;
-  const Block& blk = blocks_[k];
+  const Block& blk = blocks_[station * groups_ + group];
+  const std::size_t M = width_[group];
   const auto& solved = *solved_;
   const auto& exact = exact_[group];
   const auto& W = weights_[group];
-  Eigen::ArrayXXd out = log_[k].exp();
+  Eigen::ArrayXXd out = log_strain(station, group).exp();
   for (std::size_t b = 0; b < exact.size(); ++b)
-    if (exact[b] >= 0) out.row(static_cast<Eigen::Index>(b)) =
-        Eigen::Map<const Eigen::ArrayXd>(solved[static_cast<std::size_t>(exact[b])].data() + blk.offset, static_cast<Eigen::Index>(blk.size)).transpose();
+    if (exact[b] >= 0)
+      out.row(static_cast<Eigen::Index>(b)) =
+          Eigen::Map<const Eigen::ArrayXd>(solved[static_cast<std::size_t>(exact[b])].data() + blk.offset, static_cast<Eigen::Index>(M)).transpose();
   for (const std::size_t c : blk.linear)
     for (std::size_t b = 0; b < exact.size(); ++b) {
       if (exact[b] >= 0) continue;

@@ -11,7 +11,8 @@
 //     itself is interpolated (the same Lagrange weights) — a log strain of −inf if that is ≤ 0.
 // Strains in microstrain. For a station s and group g, the outputs of GroupResponder::index(s, g,
 // w, a) are one block, column c = w·A_g + a (A_g applications per pass); the arrays below have one
-// row per bracket of the group and one column per output of that block.
+// row per bracket of the group and one column per output of that block (per group, the stations'
+// blocks side by side in one array: one matrix product per group and update).
 #pragma once
 
 #include <cstddef>
@@ -34,8 +35,11 @@ class BracketStrains {
   // r; `layout` is one of those responders (they share stations, groups and wander positions).
   void update(const std::vector<std::vector<double>>& solved, const GroupResponder& layout);
 
-  // After update(): natural log of the strain (−inf where not positive), brackets × outputs.
-  const Eigen::ArrayXXd& log_strain(std::size_t station, std::size_t group) const { return log_[station * groups_ + group]; }
+  // After update(): natural log of the strain (−inf where not positive), brackets × outputs (a
+  // view, valid until the next update()).
+  auto log_strain(std::size_t station, std::size_t group) const {
+    return log_[group].middleCols(static_cast<Eigen::Index>(station * width_[group]), static_cast<Eigen::Index>(width_[group]));
+  }
   // After update(): the strain itself (microstrain, any sign), brackets × outputs.
   Eigen::ArrayXXd strain(std::size_t station, std::size_t group) const;
 
@@ -43,15 +47,17 @@ class BracketStrains {
 
  private:
   struct Block {
-    std::size_t offset = 0, size = 0;  // in the responders' output
-    std::vector<std::size_t> linear;   // outputs where some reference strain is not positive
+    std::size_t offset = 0;           // in the responders' output
+    std::vector<std::size_t> linear;  // outputs where some reference strain is not positive
   };
   std::vector<double> refs_;
   std::size_t groups_ = 0;
   std::vector<Eigen::MatrixXd> weights_;  // per group: brackets × R Lagrange weights in log load
   std::vector<std::vector<int>> exact_;   // per group and bracket: the reference it equals, or −1
+  std::vector<std::size_t> width_;        // per group: outputs per station (wander × applications)
   std::vector<Block> blocks_;             // per station × group
-  std::vector<Eigen::ArrayXXd> log_;      // per station × group
+  std::vector<Eigen::MatrixXd> L_;        // per group: reference log strains, R × (stations · width)
+  std::vector<Eigen::ArrayXXd> log_;      // per group: brackets × (stations · width)
   const std::vector<std::vector<double>>* solved_ = nullptr;
 };
 
