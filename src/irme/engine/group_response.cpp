@@ -101,6 +101,14 @@ void GroupResponder::solve(const response::Structure& s, std::vector<double>& ou
     for (std::size_t g = 0; g < groups_.size(); ++g) {
       const std::size_t n = offsets_.size() * groups_[g].application_x_m.size();
       const std::size_t first = group_offset_[st * groups_.size() + g];
+      if (!principal) {  // the vertical compressive strain needs ε_zz only
+        for (std::size_t i = first; i < first + n; ++i) {
+          double zz = 0.0;
+          for (const Term& t : terms_[i]) zz += r[t.point].strain.zz;
+          out[i] = 1e6 * -zz;
+        }
+        continue;
+      }
       for (std::size_t i = first; i < first + n; ++i) {
         response::SymmetricTensor e;
         for (const Term& t : terms_[i]) {
@@ -114,7 +122,7 @@ void GroupResponder::solve(const response::Structure& s, std::vector<double>& ou
           e.xz += sx * x.xz;
           e.yz += sy * x.yz;
         }
-        out[i] = 1e6 * (principal ? largest_eigenvalue(e) : -e.zz);
+        out[i] = 1e6 * largest_eigenvalue(e);
       }
     }
   }
