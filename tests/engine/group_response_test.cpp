@@ -4,6 +4,7 @@
 // tyre given as a load (independent reference: the engine superposes the loads itself).
 #include <cmath>
 
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 
 #include "irme/engine/group_response.hpp"
@@ -47,6 +48,62 @@ TEST(GroupResponder, EqualsTheEnginesOwnSuperpositionOfAllTyres) {
   // The tandem's two axles see the same strain (symmetry), and the numbers are not trivial.
   EXPECT_NEAR(out[g.index(0, 0, 1, 0)], out[g.index(0, 0, 1, 1)], 1e-9 * std::fabs(out[g.index(0, 0, 1, 0)]));
   EXPECT_GT(out[g.index(0, 0, 1, 0)], 20.0);
+}
+
+}  // namespace
+
+namespace {
+
+// The far-field interpolation against direct evaluation of every position: the design example's
+// structure, groups (steering, single, tandem 1.31 m, tridem 1.25 m, duals 0.305 m) and five
+// wander positions, stations from near the surface to the subgrade.
+TEST(GroupResponder, FarFieldInterpolationMatchesDirectEvaluation) {
+  response::Structure s;
+  s.layers = {{0.063, 3e9, 0.35}, {0.084, 6e9, 0.35}, {0.274, 2.5e8, 0.35}, {0.215, 1.3e8, 0.35}, {response::kHalfSpace, 6e7, 0.35}};
+  s.layers[0].interface_below = response::Interface::shear_spring(5e10);
+  const double p = 827e3, F = 22e3, sd = 0.305;
+  const auto axle_group = [&](std::vector<double> axles, bool dual) {
+    engine::GroupGeometry g;
+    for (double x : axles) {
+      g.tyres.push_back({x, 0.0});
+      if (dual) g.tyres.push_back({x, -sd});
+      g.application_x_m.push_back(x);
+    }
+    return g;
+  };
+  const std::vector<engine::GroupGeometry> groups = {axle_group({0.0}, false), axle_group({0.0}, true),
+                                                     axle_group({-0.655, 0.655}, true), axle_group({-1.25, 0.0, 1.25}, true)};
+  const std::vector<double> offsets = {-0.33, -0.13, 0.0, 0.13, 0.33};
+  std::vector<engine::StrainStation> stations;
+  for (double z : {0.006, 0.03, 0.1}) stations.push_back({z, z < 0.063 ? 1 : 2, engine::StrainComponent::vertical_compression});
+  stations.push_back({0.063, 1, engine::StrainComponent::max_principal});
+  stations.push_back({0.147, 2, engine::StrainComponent::max_principal});
+  stations.push_back({0.284, 3, engine::StrainComponent::vertical_compression});
+  stations.push_back({0.636, 5, engine::StrainComponent::vertical_compression});
+  const engine::GroupResponder fast(s, stations, groups, offsets, F, p, 12, true);
+  const engine::GroupResponder direct(s, stations, groups, offsets, F, p, 12, false);
+  EXPECT_GT(fast.interpolated_points(), 0u);
+  EXPECT_EQ(direct.interpolated_points(), 0u);
+  EXPECT_LT(fast.engine_points() + 5 * stations.size(), direct.engine_points());  // fewer solves of positions
+  std::vector<double> a, b;
+  fast.solve(s, a);
+  direct.solve(s, b);
+  ASSERT_EQ(a.size(), b.size());
+  double worst = 0.0;
+  for (std::size_t st = 0; st < stations.size(); ++st) {
+    double peak = 0.0, diff = 0.0;
+    for (std::size_t g = 0; g < groups.size(); ++g)
+      for (std::size_t w = 0; w < offsets.size(); ++w)
+        for (std::size_t ap = 0; ap < groups[g].application_x_m.size(); ++ap) {
+          const std::size_t i = fast.index(st, g, w, ap);
+          peak = std::max(peak, std::fabs(b[i]));
+          diff = std::max(diff, std::fabs(a[i] - b[i]));
+        }
+    EXPECT_LT(diff, 1e-9 * peak) << "station " << st;
+    worst = std::max(worst, diff / peak);
+  }
+  RecordProperty("worst_relative_difference", fmt::format("{:.3g}", worst));
+  RecordProperty("engine_points", fmt::format("{} of {}", fast.engine_points(), direct.engine_points()));
 }
 
 }  // namespace

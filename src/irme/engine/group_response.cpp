@@ -1,7 +1,9 @@
 #include "irme/engine/group_response.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <map>
+#include <set>
 #include <tuple>
 
 #include <Eigen/Eigenvalues>
@@ -28,17 +30,48 @@ response::ResponseModel make_model(const response::Structure& layout, double F, 
   return response::ResponseModel(layout, {response::CircularLoad::from_force_pressure(0.0, 0.0, F, p)}, pts, o);
 }
 
+using FarPoint = GroupResponder::FarPoint;
+
 struct Plan {
   std::vector<response::EvaluationPoint> points;
-  std::vector<std::vector<std::tuple<std::size_t, bool, bool>>> terms;
+  std::vector<FarPoint> far;  // sources points.size() + k
+  std::vector<std::vector<std::tuple<std::size_t, bool, bool>>> terms;  // (source, mirror x, mirror y)
   std::vector<std::size_t> group_offset;
   std::size_t size = 0;
 };
 
+// Chebyshev points of the first kind on [a, b] and the barycentric weights of x on them.
+std::vector<double> chebyshev_points(double a, double b, int n) {
+  std::vector<double> x(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) x[static_cast<std::size_t>(k)] = 0.5 * (a + b) - 0.5 * (b - a) * std::cos(M_PI * (k + 0.5) / n);
+  return x;
+}
+std::vector<double> barycentric_weights(const std::vector<double>& nodes, double x) {
+  const std::size_t n = nodes.size();
+  std::vector<double> c(n, 0.0);
+  for (std::size_t k = 0; k < n; ++k)
+    if (x == nodes[k]) {
+      c[k] = 1.0;
+      return c;
+    }
+  double sum = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double w = ((k % 2) ? -1.0 : 1.0) * std::sin(M_PI * (double(k) + 0.5) / double(n));
+    c[k] = w / (x - nodes[k]);
+    sum += c[k];
+  }
+  for (double& v : c) v /= sum;
+  return c;
+}
+
 Plan make_plan(const std::vector<StrainStation>& stations, const std::vector<GroupGeometry>& groups,
-               const std::vector<double>& offsets) {
+               const std::vector<double>& offsets, double contact_radius_m, bool interpolate_far_field) {
   Plan plan;
-  std::map<std::tuple<std::size_t, double, double>, std::size_t> point_of;
+  // Every output's terms as positions of its station (mirrored into dx, dy >= 0).
+  std::vector<std::map<std::pair<double, double>, std::size_t>> position_of(stations.size());
+  std::vector<std::vector<std::pair<double, double>>> positions(stations.size());
+  std::vector<std::vector<std::tuple<std::size_t, bool, bool>>> terms;  // (position, mirrors)
+  std::vector<std::size_t> term_station;
   for (std::size_t s = 0; s < stations.size(); ++s) {
     for (std::size_t g = 0; g < groups.size(); ++g) {
       plan.group_offset.push_back(plan.size);
@@ -52,21 +85,87 @@ Plan make_plan(const std::vector<StrainStation>& stations, const std::vector<Gro
             const bool mirror_x = dx < 0.0, mirror_y = dy < 0.0;
             if (mirror_x) dx = -dx;
             if (mirror_y) dy = -dy;
-            const auto key = std::make_tuple(s, dx, dy);
-            auto it = point_of.find(key);
-            if (it == point_of.end()) {
-              it = point_of.emplace(key, plan.points.size()).first;
-              response::EvaluationPoint pt{dx, dy, stations[s].z_m, stations[s].layer};
-              pt.vertical_only = stations[s].component == StrainComponent::vertical_compression;
-              plan.points.push_back(pt);
+            auto it = position_of[s].find({dx, dy});
+            if (it == position_of[s].end()) {
+              it = position_of[s].emplace(std::make_pair(dx, dy), positions[s].size()).first;
+              positions[s].push_back({dx, dy});
             }
             t.push_back({it->second, mirror_x, mirror_y});
           }
-          plan.terms.push_back(std::move(t));
+          terms.push_back(std::move(t));
+          term_station.push_back(s);
           ++plan.size;
         }
       }
     }
+  }
+  // Each position's source: an engine point, or a far-field interpolation.
+  std::vector<std::vector<std::size_t>> source(stations.size());  // far: kFar + index into plan.far
+  constexpr std::size_t kFar = std::size_t(1) << 62;
+  const double a = contact_radius_m;
+  const double r_far = std::max(kFarFieldMin_m, 5.0 * a);
+  for (std::size_t s = 0; s < stations.size(); ++s) {
+    const auto& st = stations[s];
+    const bool vertical = st.component == StrainComponent::vertical_compression;
+    std::map<std::pair<double, double>, std::size_t> point_of;
+    const auto engine_point = [&](double x, double y) {
+      auto it = point_of.find({x, y});
+      if (it == point_of.end()) {
+        it = point_of.emplace(std::make_pair(x, y), plan.points.size()).first;
+        response::EvaluationPoint pt{x, y, st.z_m, st.layer};
+        pt.vertical_only = vertical;
+        plan.points.push_back(pt);
+      }
+      return it->second;
+    };
+    const auto& pos = positions[s];
+    source[s].assign(pos.size(), 0);
+    std::vector<std::size_t> far;  // positions in the far field, by distance
+    for (std::size_t k = 0; k < pos.size(); ++k) {
+      if (interpolate_far_field && std::hypot(pos[k].first, pos[k].second) >= r_far) far.push_back(k);
+      else source[s][k] = engine_point(pos[k].first, pos[k].second);
+    }
+    const auto r_of = [&](std::size_t k) { return std::hypot(pos[k].first, pos[k].second); };
+    std::sort(far.begin(), far.end(), [&](std::size_t x, std::size_t y) { return r_of(x) < r_of(y) || (r_of(x) == r_of(y) && x < y); });
+    for (std::size_t i = 0; i < far.size();) {
+      // A cluster [r0, r1] no wider than kFarFieldWidth·(r0 − a); nodes for a relative error of
+      // about (half-width/(r0 − a))^n ≤ kFarFieldTolerance.
+      const double r0 = r_of(far[i]);
+      std::size_t j = i;
+      while (j + 1 < far.size() && r_of(far[j + 1]) <= r0 + kFarFieldWidth * (r0 - a)) ++j;
+      const double r1 = r_of(far[j]);
+      std::set<double> distinct;
+      for (std::size_t k = i; k <= j; ++k) distinct.insert(r_of(far[k]));
+      const double ratio = 0.5 * (r1 - r0) / (r0 - a);
+      const int n = ratio > 0.0 ? std::clamp(static_cast<int>(std::ceil(std::log(kFarFieldTolerance) / std::log(ratio))), 4, 16) : 1;
+      if (static_cast<std::size_t>(n) >= distinct.size()) {
+        for (std::size_t k = i; k <= j; ++k) source[s][far[k]] = engine_point(pos[far[k]].first, pos[far[k]].second);
+      } else {
+        const auto nodes = chebyshev_points(r0, r1, n);
+        std::vector<std::size_t> node_point;
+        for (double x : nodes) node_point.push_back(engine_point(x, 0.0));
+        for (std::size_t k = i; k <= j; ++k) {
+          const double r = r_of(far[k]);
+          FarPoint fp;
+          fp.c = pos[far[k]].first / r;
+          fp.s = pos[far[k]].second / r;
+          fp.vertical = vertical;
+          const auto w = barycentric_weights(nodes, r);
+          for (std::size_t q = 0; q < nodes.size(); ++q) fp.nodes.push_back({node_point[q], w[q]});
+          source[s][far[k]] = kFar + plan.far.size();
+          plan.far.push_back(std::move(fp));
+        }
+      }
+      i = j + 1;
+    }
+  }
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    std::vector<std::tuple<std::size_t, bool, bool>> t;
+    for (const auto& [k, mx, my] : terms[i]) {
+      const std::size_t src = source[term_station[i]][k];
+      t.push_back({src >= kFar ? plan.points.size() + (src - kFar) : src, mx, my});
+    }
+    plan.terms.push_back(std::move(t));
   }
   return plan;
 }
@@ -75,16 +174,13 @@ Plan make_plan(const std::vector<StrainStation>& stations, const std::vector<Gro
 
 GroupResponder::GroupResponder(const response::Structure& layout, std::vector<StrainStation> stations,
                                std::vector<GroupGeometry> groups, std::vector<double> offsets, double F, double p,
-                               int kernel_order)
-    : stations_(std::move(stations)),
-      groups_(std::move(groups)),
-      offsets_(std::move(offsets)),
-      tyre_load_N_(F),
-      model_([&] {
-        const Plan plan = make_plan(stations_, groups_, offsets_);
-        return make_model(layout, F, p, plan.points, kernel_order);
-      }()) {
-  Plan plan = make_plan(stations_, groups_, offsets_);
+                               int kernel_order, bool interpolate_far_field)
+    : stations_(std::move(stations)), groups_(std::move(groups)), offsets_(std::move(offsets)), tyre_load_N_(F) {
+  const double a = response::CircularLoad::from_force_pressure(0.0, 0.0, F, p).radius_m;
+  Plan plan = make_plan(stations_, groups_, offsets_, a, interpolate_far_field);
+  model_ = std::make_unique<response::ResponseModel>(make_model(layout, F, p, plan.points, kernel_order));
+  n_points_ = plan.points.size();
+  far_ = std::move(plan.far);
   group_offset_ = std::move(plan.group_offset);
   size_ = plan.size;
   terms_.resize(plan.terms.size());
@@ -93,8 +189,31 @@ GroupResponder::GroupResponder(const response::Structure& layout, std::vector<St
 }
 
 void GroupResponder::solve(const response::Structure& s, std::vector<double>& out) const {
-  model_.solve(s, responses_);
-  const auto& r = responses_;
+  model_->solve(s, responses_);
+  // The strains of every source: the engine's points, then the far field from the points on the
+  // axis (ε_rr = ε_xx, ε_θθ = ε_yy, ε_rz = ε_xz there), turned to the position's angle.
+  tensors_.resize(n_points_ + far_.size());
+  for (std::size_t i = 0; i < n_points_; ++i) tensors_[i] = responses_[i].strain;
+  for (std::size_t k = 0; k < far_.size(); ++k) {
+    const FarPoint& f = far_[k];
+    double rr = 0.0, tt = 0.0, zz = 0.0, rz = 0.0;
+    for (const auto& [pt, w] : f.nodes) {
+      const auto& e = responses_[pt].strain;
+      zz += w * e.zz;
+      if (f.vertical) continue;
+      rr += w * e.xx;
+      tt += w * e.yy;
+      rz += w * e.xz;
+    }
+    auto& t = tensors_[n_points_ + k];
+    t.zz = zz;
+    t.xx = rr * f.c * f.c + tt * f.s * f.s;
+    t.yy = rr * f.s * f.s + tt * f.c * f.c;
+    t.xy = (rr - tt) * f.c * f.s;
+    t.xz = rz * f.c;
+    t.yz = rz * f.s;
+  }
+  const auto& r = tensors_;
   out.resize(size_);
   for (std::size_t st = 0; st < stations_.size(); ++st) {
     const bool principal = stations_[st].component == StrainComponent::max_principal;
@@ -104,7 +223,7 @@ void GroupResponder::solve(const response::Structure& s, std::vector<double>& ou
       if (!principal) {  // the vertical compressive strain needs ε_zz only
         for (std::size_t i = first; i < first + n; ++i) {
           double zz = 0.0;
-          for (const Term& t : terms_[i]) zz += r[t.point].strain.zz;
+          for (const Term& t : terms_[i]) zz += r[t.point].zz;
           out[i] = 1e6 * -zz;
         }
         continue;
@@ -112,7 +231,7 @@ void GroupResponder::solve(const response::Structure& s, std::vector<double>& ou
       for (std::size_t i = first; i < first + n; ++i) {
         response::SymmetricTensor e;
         for (const Term& t : terms_[i]) {
-          const auto& x = r[t.point].strain;
+          const auto& x = r[t.point];
           // Reflections: x → −x flips xy and xz, y → −y flips xy and yz.
           const double sx = t.mirror_x ? -1.0 : 1.0, sy = t.mirror_y ? -1.0 : 1.0;
           e.xx += x.xx;

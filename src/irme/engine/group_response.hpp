@@ -12,10 +12,23 @@
 // y. The evaluation point is fixed at (x_app, 0, z) for each application position x_app of the
 // group (e.g. under each axle, see docs/design-simulation.md). Strain components: the largest
 // principal strain (tension positive) or the vertical compressive strain −ε_zz; microstrain.
+//
+// The far field (a station's positions at least max(kFarFieldMin_m, 5·a) from a tyre, a the
+// contact radius: the tyres of the other axles) is smooth in r — the field's singularities lie
+// within the contact circle and on the imaginary axis — so its positions are clustered in r
+// (a cluster [r0, r1] no wider than kFarFieldWidth·(r0 − a)) and a cluster with more distinct
+// distances than its n Chebyshev nodes is interpolated: ε_rr, ε_θθ, ε_zz, ε_rz from points on the
+// x axis at the nodes, turned to each position's angle, with n such that (half-width/(r0 − a))^n
+// ≤ kFarFieldTolerance (4 ≤ n ≤ 16). On the design example's structure, groups and wander this
+// is within 1.3e-11 of evaluating every position, relative to the station's peak strain, at 12
+// kernel nodes per panel (test GroupResponder.FarFieldInterpolationMatchesDirectEvaluation; at 8
+// the difference, ~1e-8, is that quadrature's own noise between distances).
 #pragma once
 
 #include <array>
 #include <cstddef>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "irme/response/layered_elastic.hpp"
@@ -30,6 +43,10 @@ struct StrainStation {
   StrainComponent component = StrainComponent::max_principal;
 };
 
+inline constexpr double kFarFieldMin_m = 0.75;
+inline constexpr double kFarFieldWidth = 0.2;
+inline constexpr double kFarFieldTolerance = 1e-10;
+
 struct GroupGeometry {
   std::vector<std::array<double, 2>> tyres;  // (x, y) of every tyre centre, m
   std::vector<double> application_x_m;       // x of the evaluation point of each counted application
@@ -38,9 +55,11 @@ struct GroupGeometry {
 class GroupResponder {
  public:
   // `layout` fixes the thicknesses (and the initial wavenumber grid); `kernel_order` is
-  // response::SolverOptions::kernel_order (12 or 8). Throws InputError as the response engine does.
+  // response::SolverOptions::kernel_order (12 or 8); `interpolate_far_field` false evaluates every
+  // position directly. Throws InputError as the response engine does.
   GroupResponder(const response::Structure& layout, std::vector<StrainStation> stations, std::vector<GroupGeometry> groups,
-                 std::vector<double> lateral_offsets_m, double tyre_load_N, double tyre_pressure_Pa, int kernel_order = 12);
+                 std::vector<double> lateral_offsets_m, double tyre_load_N, double tyre_pressure_Pa, int kernel_order = 12,
+                 bool interpolate_far_field = true);
 
   // Solves `s` and fills out[index(station, group, wander, application)] in microstrain. Not
   // thread-safe for concurrent calls on one object (scratch buffers); use one object per thread.
@@ -55,6 +74,17 @@ class GroupResponder {
   // Outputs of one station and group: wander positions × applications, from index(s, g, 0, 0).
   std::size_t block_size(std::size_t group) const { return offsets_.size() * groups_[group].application_x_m.size(); }
   double tyre_load_N() const { return tyre_load_N_; }
+  // Positions evaluated by the response engine (the far field's axis points included) and
+  // positions interpolated.
+  std::size_t engine_points() const { return n_points_; }
+  std::size_t interpolated_points() const { return far_.size(); }
+
+  // A far-field position: its strains from the axis points' (weights) at its angle (cos, sin).
+  struct FarPoint {
+    std::vector<std::pair<std::size_t, double>> nodes;  // (engine point on the x axis, weight)
+    double c = 1.0, s = 0.0;
+    bool vertical = false;
+  };
 
  private:
   struct Term {
@@ -67,9 +97,12 @@ class GroupResponder {
   double tyre_load_N_ = 0.0;
   std::vector<std::size_t> group_offset_;
   std::size_t size_ = 0;
-  std::vector<std::vector<Term>> terms_;  // per output value: the tyres' relative points
-  response::ResponseModel model_;
+  std::vector<std::vector<Term>> terms_;  // per output value: the tyres' sources (engine points, then far points)
+  std::unique_ptr<response::ResponseModel> model_;
+  std::size_t n_points_ = 0;
+  std::vector<FarPoint> far_;
   mutable std::vector<response::PointResponse> responses_;  // scratch of solve() (one object per thread)
+  mutable std::vector<response::SymmetricTensor> tensors_;   // scratch: the sources' strains
 };
 
 }  // namespace irme::engine
