@@ -9,9 +9,11 @@ irme_module(io DEPS irme::core)
 irme_module(report DEPS irme::core irme::io)
 target_compile_definitions(irme_report PRIVATE IRME_VERSION="${PROJECT_VERSION}")
 irme_module(response DEPS irme::core irme::io irme::materials Eigen3::Eigen)
-# The kernel's and the station values' lane helpers pass 4-double vectors by value; they are
-# inlined within their translation unit, so GCC's note that this ABI differs with and without AVX does not apply.
-set_source_files_properties(response/kernel.cpp response/layered_elastic.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
+# The kernel's and the station values' lane helpers pass vectors of doubles by value; they are
+# inlined within their translation unit, so GCC's note that this ABI differs with and without AVX
+# does not apply. No multiply-add is fused (-ffp-contract=off): their AVX-512 clones (which have
+# FMA) must round as the scalar code does, so results do not depend on the CPU.
+set_source_files_properties(response/kernel.cpp response/layered_elastic.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-ffp-contract=off")
 irme_module(materials DEPS irme::core irme::io)
 irme_module(identify DEPS irme::materials irme::io irme::report Ceres::ceres Eigen3::Eigen)
 irme_module(climate DEPS irme::core irme::io Eigen3::Eigen)

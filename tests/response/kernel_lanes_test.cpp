@@ -1,6 +1,6 @@
-// The kernel solved four wavenumbers at a time in vector lanes (solve_kernels, what the response
-// engine runs) against the one-wavenumber solve (solve_kernel) on structures that exercise every
-// per-lane branch: bonded, shear-spring and frictionless interfaces, pivoting on very different
+// The kernel solved eight wavenumbers at a time in vector lanes (solve_kernels, what the response
+// engine runs, on whichever clone the CPU selects) against the one-wavenumber solve
+// (solve_kernel) on structures that exercise every per-lane branch: bonded, shear-spring and frictionless interfaces, pivoting on very different
 // modulus ratios, ν = 0.5, and layers opaque at some wavenumbers of a block (e^{-mh} < 1e-20) but
 // not at others. The promise is bit-for-bit equality, so the test compares with ==.
 #include <cmath>
@@ -15,7 +15,7 @@ namespace {
 
 namespace d = irme::response::detail;
 
-TEST(KernelLanes, FourLanesGiveTheOneWavenumberSolveBitForBit) {
+TEST(KernelLanes, VectorLanesGiveTheOneWavenumberSolveBitForBit) {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int opaque_mixed_blocks = 0;
@@ -30,17 +30,17 @@ TEST(KernelLanes, FourLanesGiveTheOneWavenumberSolveBitForBit) {
       kl[i].bonded = i + 1 == n || kind == 0;
       kl[i].k_over_2Gref = kind == 1 ? std::pow(10.0, 4.0 * u(rng)) : 0.0;  // kind 2: frictionless
     }
-    // Wavenumbers from 0.01 to 1e4 1/m (count not a multiple of 4: the scalar tail runs too).
-    const std::size_t count = 4 * 9 + static_cast<std::size_t>(c % 4);
+    // Wavenumbers from 0.01 to 1e4 1/m (count not a multiple of 8: the scalar tail runs too).
+    const std::size_t count = 8 * 5 + static_cast<std::size_t>(c % 8);
     std::vector<double> m(count), e(count * (n - 1));
     for (std::size_t j = 0; j < count; ++j) {
       m[j] = std::pow(10.0, -2.0 + 6.0 * (double(j) + u(rng)) / double(count));
       for (std::size_t i = 0; i + 1 < n; ++i) e[j * (n - 1) + i] = std::exp(-m[j] * kl[i].h);
     }
-    for (std::size_t j = 0; j + 4 <= count; j += 4) {
+    for (std::size_t j = 0; j + 8 <= count; j += 8) {
       int opaque = 0;
-      for (std::size_t l = 0; l < 4; ++l) opaque += e[(j + l) * (n - 1)] < 1e-20;
-      opaque_mixed_blocks += opaque > 0 && opaque < 4;
+      for (std::size_t l = 0; l < 8; ++l) opaque += e[(j + l) * (n - 1)] < 1e-20;
+      opaque_mixed_blocks += opaque > 0 && opaque < 8;
     }
     std::vector<d::LayerAmplitudes> lanes(count * n), one;
     std::vector<double> work;

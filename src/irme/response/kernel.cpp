@@ -12,17 +12,19 @@
 namespace irme::response::detail {
 namespace {
 
-// The kernel is written once for a lane type V: double (one wavenumber) or v4d (four
-// wavenumbers in the lanes of a GCC/Clang vector). Every lane performs the scalar code's
-// operations in the scalar code's order (branches become per-lane selects that pick the value
-// the branch would have computed; no FMA), so a wavenumber's amplitudes are the same to the
-// last bit whichever way it is solved.
-typedef double v4d __attribute__((vector_size(32)));
-typedef long long v4l __attribute__((vector_size(32)));
+// The kernel is written once for a lane type V: double (one wavenumber) or v8d (eight
+// wavenumbers in the lanes of a GCC/Clang vector; AVX-512 and AVX2 clones are chosen at run time
+// where the CPU has them). Every lane performs the scalar code's operations in the scalar code's
+// order (branches become per-lane selects that pick the value the branch would have computed;
+// the file is compiled with -ffp-contract=off, so no clone fuses a multiply and an add), so a
+// wavenumber's amplitudes are the same to the last bit whichever way and on whichever CPU it is
+// solved.
+typedef double v8d __attribute__((vector_size(64)));
+typedef long long v8l __attribute__((vector_size(64)));
 
 [[gnu::always_inline]] inline double lane_abs(double x) { return std::fabs(x); }
-[[gnu::always_inline]] inline v4d lane_abs(v4d x) {
-  v4l b;
+[[gnu::always_inline]] inline v8d lane_abs(v8d x) {
+  v8l b;
   std::memcpy(&b, &x, sizeof b);
   b &= 0x7fffffffffffffffLL;
   std::memcpy(&x, &b, sizeof x);
@@ -30,13 +32,13 @@ typedef long long v4l __attribute__((vector_size(32)));
 }
 [[gnu::always_inline]] inline double pick(bool m, double a, double b) { return m ? a : b; }
 template <class Mask>
-[[gnu::always_inline]] inline v4d pick(Mask m, v4d a, v4d b) {
+[[gnu::always_inline]] inline v8d pick(Mask m, v8d a, v8d b) {
   return m ? a : b;
 }
 template <class V>
 [[gnu::always_inline]] inline V splat(double x) {
   if constexpr (std::is_same_v<V, double>) return x;
-  else return V{x, x, x, x};
+  else return V{x, x, x, x, x, x, x, x};
 }
 
 template <class V>
@@ -186,22 +188,26 @@ template <class V, class Stored, class Exp, class Out>
 }
 
 #if defined(__x86_64__) && defined(__GNUC__) && defined(__ELF__)
-#define IRME_KERNEL_CLONES __attribute__((target_clones("avx2", "default")))
+#define IRME_KERNEL_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define IRME_KERNEL_CLONES
 #endif
 
-// Four wavenumbers m[0..3] in the lanes; out[l * n + i] for lane l and layer i.
-IRME_KERNEL_CLONES void kernel_four(const double* m, const std::vector<KernelLayer>& layers, const double* exp_mh, std::size_t nf,
-                                    LayerAmplitudes* out, v4d* RD) {
+// Eight wavenumbers m[0..7] in the lanes; out[l * n + i] for lane l and layer i.
+IRME_KERNEL_CLONES void kernel_eight(const double* m, const std::vector<KernelLayer>& layers, const double* exp_mh, std::size_t nf,
+                                     LayerAmplitudes* out, v8d* RD) {
   const std::size_t n = layers.size();
-  v4d mv;
+  v8d mv;
   std::memcpy(&mv, m, sizeof mv);
-  const auto exp_of = [&](std::size_t i) __attribute__((always_inline)) { return v4d{exp_mh[i], exp_mh[nf + i], exp_mh[2 * nf + i], exp_mh[3 * nf + i]}; };
-  const auto store = [&](std::size_t i, v4d d1, v4d d2, v4d u1, v4d u2) __attribute__((always_inline)) {
-    for (int l = 0; l < 4; ++l) out[std::size_t(l) * n + i] = {d1[l], d2[l], u1[l], u2[l]};
+  const auto exp_of = [&](std::size_t i) __attribute__((always_inline)) {
+    v8d e;
+    for (int l = 0; l < 8; ++l) e[l] = exp_mh[std::size_t(l) * nf + i];
+    return e;
   };
-  kernel_lanes<v4d>(mv, layers, exp_of, RD, store);
+  const auto store = [&](std::size_t i, v8d d1, v8d d2, v8d u1, v8d u2) __attribute__((always_inline)) {
+    for (int l = 0; l < 8; ++l) out[std::size_t(l) * n + i] = {d1[l], d2[l], u1[l], u2[l]};
+  };
+  kernel_lanes<v8d>(mv, layers, exp_of, RD, store);
 }
 
 }  // namespace
@@ -218,9 +224,9 @@ void solve_kernel(double m, const std::vector<KernelLayer>& layers, const double
 void solve_kernels(const double* m, std::size_t count, const std::vector<KernelLayer>& layers, const double* exp_mh,
                    LayerAmplitudes* out, std::vector<double>& work) {
   const std::size_t n = layers.size(), nf = n - 1;
-  const auto RD = std::make_unique<v4d[]>(8 * n);  // array new: aligned to the vector
+  const auto RD = std::make_unique<v8d[]>(8 * n);  // array new: aligned to the vector
   std::size_t j = 0;
-  for (; j + 4 <= count; j += 4) kernel_four(m + j, layers, exp_mh + j * nf, nf, out + j * n, RD.get());
+  for (; j + 8 <= count; j += 8) kernel_eight(m + j, layers, exp_mh + j * nf, nf, out + j * n, RD.get());
   std::vector<LayerAmplitudes> one;
   for (; j < count; ++j) {
     solve_kernel(m[j], layers, exp_mh + j * nf, one, work);

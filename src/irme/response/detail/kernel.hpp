@@ -53,7 +53,7 @@ struct LayerAmplitudes {
 void solve_kernel(double m, const std::vector<KernelLayer>& layers, const double* exp_mh,
                   std::vector<LayerAmplitudes>& out, std::vector<double>& work);
 
-// The same at `count` wavenumbers m[0..count), four at a time in vector lanes (bit for bit the
+// The same at `count` wavenumbers m[0..count), eight at a time in vector lanes (bit for bit the
 // amplitudes solve_kernel gives each): exp_mh[j·(n−1) + i] = e^{-m_j h_i}; writes
 // out[j·n + i] for wavenumber j and layer i (n = layers.size()).
 void solve_kernels(const double* m, std::size_t count, const std::vector<KernelLayer>& layers, const double* exp_mh,
