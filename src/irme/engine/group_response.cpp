@@ -3,6 +3,7 @@
 #include <cmath>
 #include <algorithm>
 #include <map>
+#include <numbers>
 #include <set>
 #include <tuple>
 
@@ -43,7 +44,7 @@ struct Plan {
 // Chebyshev points of the first kind on [a, b] and the barycentric weights of x on them.
 std::vector<double> chebyshev_points(double a, double b, int n) {
   std::vector<double> x(static_cast<std::size_t>(n));
-  for (int k = 0; k < n; ++k) x[static_cast<std::size_t>(k)] = 0.5 * (a + b) - 0.5 * (b - a) * std::cos(M_PI * (k + 0.5) / n);
+  for (int k = 0; k < n; ++k) x[static_cast<std::size_t>(k)] = 0.5 * (a + b) - 0.5 * (b - a) * std::cos(std::numbers::pi * (k + 0.5) / n);
   return x;
 }
 std::vector<double> barycentric_weights(const std::vector<double>& nodes, double x) {
@@ -56,7 +57,7 @@ std::vector<double> barycentric_weights(const std::vector<double>& nodes, double
     }
   double sum = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
-    const double w = ((k % 2) ? -1.0 : 1.0) * std::sin(M_PI * (double(k) + 0.5) / double(n));
+    const double w = ((k % 2) ? -1.0 : 1.0) * std::sin(std::numbers::pi * (double(k) + 0.5) / double(n));
     c[k] = w / (x - nodes[k]);
     sum += c[k];
   }
