@@ -103,8 +103,9 @@ IRME_DOT_CLONES void dot_vertical(const double* vS, const double* vSig, const do
 // One station's kernel values at wavenumber nodes (see ResponseModel::Impl::run): the
 // amplitudes of its layer (minus the top layer's half-space for a residual station), the modes at
 // its local coordinates, the surface's half-space subtracted, stored at out[q·N + j] for the
-// quantities q some pair integrates. Four nodes at a time in vector lanes, each lane doing the
-// one-node operations in their order (the same values to the last bit).
+// quantities q some pair integrates. Eight (or four) nodes at a time in vector lanes, each lane
+// doing the one-node operations in their order (the same values to the last bit; AVX-512 and
+// AVX2 clones, no fused multiply-adds: see src/irme/CMakeLists.txt).
 struct StationNodes {
   const detail::KernelLayer* layer_material;
   const detail::LayerAmplitudes* amps;  // [node · n_layers + layer]
@@ -166,8 +167,15 @@ template <class Lane>
   }
 }
 
-IRME_DOT_CLONES void station_values(const StationNodes& s, std::size_t first, std::size_t count) {
+typedef double v8d __attribute__((vector_size(64)));
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__ELF__)
+#define IRME_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define IRME_LANE_CLONES
+#endif
+IRME_LANE_CLONES void station_values(const StationNodes& s, std::size_t first, std::size_t count) {
   std::size_t j = first;
+  for (; j + 8 <= first + count; j += 8) station_nodes<v8d>(s, j);
   for (; j + 4 <= first + count; j += 4) station_nodes<v4d>(s, j);
   for (; j < first + count; ++j) station_nodes<double>(s, j);
 }
