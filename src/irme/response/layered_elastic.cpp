@@ -100,6 +100,55 @@ IRME_DOT_CLONES void dot_vertical(const double* vS, const double* vSig, const do
   out[1] = (c[0] + c[1]) + (c[2] + c[3]);
 }
 
+// The same sums for two pairs A and B of one station at once, in the lanes of an eight-double
+// vector: lanes 0–3 are A's accumulators, lanes 4–7 B's, each as in dot_stress/dot_vertical, so
+// each pair's sums are those functions' to the last bit (an AVX-512 clone does both pairs in one
+// instruction where the AVX2 and default ones need two).
+typedef double v8d __attribute__((vector_size(64)));
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__ELF__)
+#define IRME_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define IRME_LANE_CLONES
+#endif
+[[gnu::always_inline]] inline v8d two(const double* a, const double* b) {
+  v4d x, y;
+  std::memcpy(&x, a, sizeof x);
+  std::memcpy(&y, b, sizeof y);
+  return __builtin_shufflevector(x, y, 0, 1, 2, 3, 4, 5, 6, 7);
+}
+[[gnu::always_inline]] inline void split(const v8d& a, double& A, double& B) {
+  A = (a[0] + a[1]) + (a[2] + a[3]);
+  B = (a[4] + a[5]) + (a[6] + a[7]);
+}
+IRME_LANE_CLONES void dot_vertical_two(const double* vS, const double* vSig, const double* wA, const double* wB, std::size_t n,
+                                       double outA[2], double outB[2]) {
+  v8d a = {}, c = {};
+  for (std::size_t i = 0; i + 4 <= n; i += 4) {
+    const v8d w = two(wA + i, wB + i), x = two(vS + i, vS + i), y = two(vSig + i, vSig + i);
+    a += x * w;
+    c += y * w;
+  }
+  split(a, outA[0], outB[0]);
+  split(c, outA[1], outB[1]);
+}
+IRME_LANE_CLONES void dot_stress_two(const double* vS, const double* vT, const double* vSig, const double* vD, const double* w0A,
+                                     const double* w1A, const double* w2A, const double* w0B, const double* w1B, const double* w2B,
+                                     std::size_t n, double outA[4], double outB[4]) {
+  v8d a = {}, b = {}, c = {}, d = {};
+  for (std::size_t i = 0; i + 4 <= n; i += 4) {
+    const v8d w = two(w0A + i, w0B + i), wT = two(w1A + i, w1B + i), wD = two(w2A + i, w2B + i);
+    const v8d x = two(vS + i, vS + i), y = two(vSig + i, vSig + i), sT = two(vT + i, vT + i), sD = two(vD + i, vD + i);
+    a += x * w;
+    c += y * w;
+    b += sT * wT;
+    d += sD * wD;
+  }
+  split(a, outA[0], outB[0]);
+  split(b, outA[1], outB[1]);
+  split(c, outA[2], outB[2]);
+  split(d, outA[3], outB[3]);
+}
+
 // One station's kernel values at wavenumber nodes (see ResponseModel::Impl::run): the
 // amplitudes of its layer (minus the top layer's half-space for a residual station), the modes at
 // its local coordinates, the surface's half-space subtracted, stored at out[q·N + j] for the
@@ -167,12 +216,6 @@ template <class Lane>
   }
 }
 
-typedef double v8d __attribute__((vector_size(64)));
-#if defined(__x86_64__) && defined(__GNUC__) && defined(__ELF__)
-#define IRME_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define IRME_LANE_CLONES
-#endif
 IRME_LANE_CLONES void station_values(const StationNodes& s, std::size_t first, std::size_t count) {
   std::size_t j = first;
   for (; j + 8 <= first + count; j += 8) station_nodes<v8d>(s, j);
@@ -262,6 +305,7 @@ struct ResponseModel::Impl {
   mutable std::vector<LayerAmplitudes> amps;
   mutable std::vector<LayerAmplitudes> all_amps;  // [node * n_layers + layer]
   mutable std::vector<double> work;
+  mutable std::vector<std::array<double, 4>> integrals;  // per pair: S, T, Σ, D
   mutable std::vector<KernelLayer> klayers;
   mutable std::vector<double> values;  // [(station * 6 + q) * N + node]
   mutable std::vector<std::array<double, 9>> acc;  // per point and side: ux uy uz sxx syy szz sxy sxz syz
@@ -582,7 +626,64 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
   acc.resize(2 * points.size());
   for (auto& a : acc) a.fill(0.0);
   const bool displacements = options.displacements;
-  for (const Pair& pr : pairs) {
+  // The stress integrals of every pair (first panel f and geometric panels g summed apart, then
+  // added): two consecutive pairs of one station at once where they need the same integrals.
+  integrals.resize(pairs.size());
+  for (std::size_t k = 0; k < pairs.size();) {
+    const Pair& pr = pairs[k];
+    const Station& pst = stations[pr.station];
+    auto& I = integrals[k];
+    if (!pst.integrates) {
+      I = {};
+      ++k;
+      continue;
+    }
+    const double* v = values.data() + pr.station * 6 * N;
+    const bool vertical = points[pr.point].vertical_only;
+    const std::size_t o[2] = {pst.f_node, pst.g_node}, len[2] = {pst.f_nodes, pst.g_nodes};
+    const detail::RadialWeights& WA = radial[pr.radial];
+    if (k + 1 < pairs.size() && pairs[k + 1].station == pr.station && points[pairs[k + 1].point].vertical_only == vertical) {
+      const detail::RadialWeights& WB = radial[pairs[k + 1].radial];
+      auto& J = integrals[k + 1];
+      double fA[4] = {}, gA[4] = {}, fB[4] = {}, gB[4] = {};
+      double* resA[2] = {fA, gA};
+      double* resB[2] = {fB, gB};
+      for (int seg = 0; seg < 2; ++seg) {
+        const std::size_t q = o[seg];
+        if (vertical) {
+          dot_vertical_two(v + 2 * N + q, v + 4 * N + q, WA.w0.data() + q, WB.w0.data() + q, len[seg], resA[seg], resB[seg]);
+        } else {
+          dot_stress_two(v + 2 * N + q, v + 3 * N + q, v + 4 * N + q, v + 5 * N + q, WA.w0.data() + q, WA.w1.data() + q,
+                         WA.w2.data() + q, WB.w0.data() + q, WB.w1.data() + q, WB.w2.data() + q, len[seg], resA[seg], resB[seg]);
+        }
+      }
+      if (vertical) {
+        I = {fA[0] + gA[0], 0.0, fA[1] + gA[1], 0.0};
+        J = {fB[0] + gB[0], 0.0, fB[1] + gB[1], 0.0};
+      } else {
+        I = {fA[0] + gA[0], fA[1] + gA[1], fA[2] + gA[2], fA[3] + gA[3]};
+        J = {fB[0] + gB[0], fB[1] + gB[1], fB[2] + gB[2], fB[3] + gB[3]};
+      }
+      k += 2;
+      continue;
+    }
+    if (vertical) {
+      double f[2], g[2];
+      dot_vertical(v + 2 * N + o[0], v + 4 * N + o[0], WA.w0.data() + o[0], len[0], f);
+      dot_vertical(v + 2 * N + o[1], v + 4 * N + o[1], WA.w0.data() + o[1], len[1], g);
+      I = {f[0] + g[0], 0.0, f[1] + g[1], 0.0};
+    } else {
+      double f[4], g[4];
+      double* res[2] = {f, g};
+      for (int seg = 0; seg < 2; ++seg)
+        dot_stress(v + 2 * N + o[seg], v + 3 * N + o[seg], v + 4 * N + o[seg], v + 5 * N + o[seg], WA.w0.data() + o[seg],
+                   WA.w1.data() + o[seg], WA.w2.data() + o[seg], len[seg], res[seg]);
+      I = {f[0] + g[0], f[1] + g[1], f[2] + g[2], f[3] + g[3]};
+    }
+    ++k;
+  }
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const Pair& pr = pairs[k];
     const detail::RadialWeights& W = radial[pr.radial];
     const Station& pst = stations[pr.station];
     const double* v = values.data() + pr.station * 6 * N;
@@ -595,28 +696,8 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
     };
     const double iU = displacements ? integral(0, W.w0m) : 0.0;
     const double iV = displacements ? integral(1, W.w1m) : 0.0;
-    double iS = 0.0, iT = 0.0, iSig = 0.0, iD = 0.0;
     const bool vertical = points[pr.point].vertical_only;
-    if (pst.integrates && vertical) {
-      double f[2], g[2];
-      dot_vertical(v + 2 * N + pst.f_node, v + 4 * N + pst.f_node, W.w0.data() + pst.f_node, pst.f_nodes, f);
-      dot_vertical(v + 2 * N + pst.g_node, v + 4 * N + pst.g_node, W.w0.data() + pst.g_node, pst.g_nodes, g);
-      iS = f[0] + g[0];
-      iSig = f[1] + g[1];
-    } else if (pst.integrates) {
-      double f[4], g[4];
-      const std::size_t nodes[2] = {pst.f_node, pst.g_node}, lens[2] = {pst.f_nodes, pst.g_nodes};
-      double* res[2] = {f, g};
-      for (int seg = 0; seg < 2; ++seg) {
-        const std::size_t o = nodes[seg];
-        dot_stress(v + 2 * N + o, v + 3 * N + o, v + 4 * N + o, v + 5 * N + o, W.w0.data() + o, W.w1.data() + o,
-                   W.w2.data() + o, lens[seg], res[seg]);
-      }
-      iS = f[0] + g[0];
-      iT = f[1] + g[1];
-      iSig = f[2] + g[2];
-      iD = f[3] + g[3];
-    }
+    const auto [iS, iT, iSig, iD] = integrals[k];
     const CircularLoad& ld = loads[pr.load];
     const double pa = ld.pressure_Pa * ld.radius_m;
     double uz = pa * iU / (2.0 * Gref), ur = pa * iV / (2.0 * Gref);
