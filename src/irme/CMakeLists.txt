@@ -9,10 +9,10 @@ irme_module(io DEPS irme::core)
 irme_module(report DEPS irme::core irme::io)
 target_compile_definitions(irme_report PRIVATE IRME_VERSION="${PROJECT_VERSION}")
 irme_module(response DEPS irme::core irme::io irme::materials Eigen3::Eigen)
-# The kernel's and the station values' lane helpers pass vectors of doubles by value; they are
-# inlined within their translation unit, so GCC's note that this ABI differs with and without AVX
-# does not apply. No multiply-add is fused (-ffp-contract=off): their AVX-512 clones (which have
-# FMA) must round as the scalar code does, so results do not depend on the CPU.
+# The files of the response engine's vector lanes (response/detail/lanes.hpp): their helpers
+# pass vectors of doubles by value, inlined within the file, so GCC's note that this ABI differs
+# with and without AVX does not apply; no multiply-add is fused (-ffp-contract=off), so that
+# their AVX-512 clones (which have FMA) round as the scalar code does.
 set_source_files_properties(response/kernel.cpp response/layered_elastic.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-ffp-contract=off")
 irme_module(materials DEPS irme::core irme::io)
 irme_module(identify DEPS irme::materials irme::io irme::report Ceres::ceres Eigen3::Eigen)

@@ -230,6 +230,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
   engine::BracketStrains brackets(refs, tyre_load);
   // Per group: the brackets' shares, and per output column (wander × application) the wander weight.
   std::vector<Eigen::VectorXd> share(G), column_weight(G);
+  std::vector<double> pass_weight(G);  // Σ shares × Σ column weights: a group pass's repetitions
   for (std::size_t g = 0; g < G; ++g) {
     const auto& br = tr.groups[g].brackets;
     share[g].resize(static_cast<Eigen::Index>(br.size()));
@@ -238,6 +239,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     column_weight[g].resize(static_cast<Eigen::Index>(W * apps));
     for (std::size_t w = 0; w < W; ++w)
       for (std::size_t ap = 0; ap < apps; ++ap) column_weight[g][static_cast<Eigen::Index>(w * apps + ap)] = wander[w].weight;
+    pass_weight[g] = share[g].sum() * column_weight[g].sum();
   }
   // Σ_b share_b·Σ_c weight_c·X(b, c), and the largest X of the brackets with a positive share.
   const auto weighted_sum = [&](std::size_t g, const Eigen::ArrayXXd& X) {
@@ -293,18 +295,28 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     return st;
   };
 
-  // ---- Aging laws (driving temperature: mean over the first year at one third of the layer).
-  std::vector<double> z_third(A);
-  std::vector<materials::AgingLaw> aging(A);
+  // ---- The first year at one third of each asphalt layer: its mean (aging's driving
+  // temperature) and its coldest hour (the responders' layout, below).
+  std::vector<double> z_third(A), first_year_mean(A), first_year_min(A);
   for (std::size_t a = 0; a < A; ++a) {
     z_third[a] = materials::layer_evaluation_depth_m(top[a], h[a]);
+    const std::int64_t hours = std::min<std::int64_t>(8760, temps->hours());
+    double sum = 0.0, lowest = std::numeric_limits<double>::infinity();
+    for (std::int64_t k = 0; k < hours; ++k) {
+      const double t = temps->at(k, z_third[a]);
+      sum += t;
+      lowest = std::min(lowest, t);
+    }
+    first_year_mean[a] = sum / double(hours);
+    first_year_min[a] = lowest;
+  }
+  // ---- Aging laws.
+  std::vector<materials::AgingLaw> aging(A);
+  for (std::size_t a = 0; a < A; ++a) {
     if (p.aging.model == materials::AgingModelKind::none) continue;
     double drive = p.aging.driving_temperature_C;
     if (p.aging.driving == materials::AgingDrivingTemperature::layer_mean) {
-      const std::int64_t hours = std::min<std::int64_t>(8760, temps->hours());
-      double s = 0.0;
-      for (std::int64_t k = 0; k < hours; ++k) s += temps->at(k, z_third[a]);
-      drive = s / double(hours);
+      drive = first_year_mean[a];
     } else if (p.aging.driving == materials::AgingDrivingTemperature::air_mean) {
       throw InputError("/distress/aging/driving_temperature", "\"air_mean\" needs the climate model's weather; give \"layer_mean\" or a temperature");
     }
@@ -323,11 +335,9 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
   std::vector<std::unique_ptr<engine::GroupResponder>> responders;
   std::vector<double> E_stiff(A);
   for (std::size_t a = 0; a < A; ++a) {
-    double T_min = std::numeric_limits<double>::infinity();
-    for (std::int64_t k = 0; k < std::min<std::int64_t>(8760, temps->hours()); ++k) T_min = std::min(T_min, temps->at(k, z_third[a]));
     const double aged = aging[a].active() ? aging[a].factor(materials::age_months_from_days(double(life_days))) : 1.0;
     const double lt = materials::pavement_loading_time_s(z_third[a], tr.speed_m_per_s);
-    E_stiff[a] = layers[a].modulus_factor * aged * layers[a].spec.asphalt.master_curve.modulus_MPa(T_min, lt, 0.0);
+    E_stiff[a] = layers[a].modulus_factor * aged * layers[a].spec.asphalt.master_curve.modulus_MPa(first_year_min[a], lt, 0.0);
   }
 
   // ---- Committed state: each distress model's part.
@@ -592,7 +602,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
           cp.critical_microstrain[u.layer][g] = largest(g, e);
           e_top += passes_g * weighted_sum(g, e.max(0.0)) * 1e-6;
           if (u.subgrade) e_2 += passes_g * weighted_sum(g, brackets.strain(u.station_second, g).max(0.0)) * 1e-6;
-          nsum += passes_g * share[g].sum() * column_weight[g].sum();
+          nsum += passes_g * pass_weight[g];
         }
         if (!(nsum > 0.0)) continue;
         const auto coef = materials::tseng_lytton_coefficients(law, E_unbound_40[u.layer] * 1e6);

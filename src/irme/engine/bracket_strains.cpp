@@ -87,11 +87,10 @@ void BracketStrains::update(const std::vector<std::vector<double>>& solved, cons
         if (!positive) blk.linear.push_back(c);
       }
     }
+    // A bracket at a reference load has a unit row of weights: its row is that reference's, exactly.
     Eigen::ArrayXXd& out = log_[g];
     out = (weights_[g] * L).array();
     const auto& exact = exact_[g];
-    for (std::size_t b = 0; b < exact.size(); ++b)
-      if (exact[b] >= 0) out.row(static_cast<Eigen::Index>(b)) = L.row(exact[b]).array();
     for (std::size_t s = 0; s < S; ++s) {
       const Block& blk = blocks_[s * groups_ + g];
       for (const std::size_t c : blk.linear) {

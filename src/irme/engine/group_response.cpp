@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <map>
 #include <numbers>
-#include <set>
 #include <tuple>
 
 #include <Eigen/Eigenvalues>
@@ -135,11 +134,11 @@ Plan make_plan(const std::vector<StrainStation>& stations, const std::vector<Gro
       std::size_t j = i;
       while (j + 1 < far.size() && r_of(far[j + 1]) <= r0 + kFarFieldWidth * (r0 - a)) ++j;
       const double r1 = r_of(far[j]);
-      std::set<double> distinct;
-      for (std::size_t k = i; k <= j; ++k) distinct.insert(r_of(far[k]));
+      std::size_t distinct = 1;  // distances in the cluster (sorted)
+      for (std::size_t k = i + 1; k <= j; ++k) distinct += r_of(far[k]) != r_of(far[k - 1]);
       const double ratio = 0.5 * (r1 - r0) / (r0 - a);
       const int n = ratio > 0.0 ? std::clamp(static_cast<int>(std::ceil(std::log(kFarFieldTolerance) / std::log(ratio))), 4, 16) : 1;
-      if (static_cast<std::size_t>(n) >= distinct.size()) {
+      if (static_cast<std::size_t>(n) >= distinct) {
         for (std::size_t k = i; k <= j; ++k) source[s][far[k]] = engine_point(pos[far[k]].first, pos[far[k]].second);
       } else {
         const auto nodes = chebyshev_points(r0, r1, n);

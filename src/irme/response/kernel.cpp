@@ -1,8 +1,8 @@
 // Layered-elastic kernel at one wavenumber: stable bottom-up reflection recursion.
 // See irme/response/detail/kernel.hpp for the formulation.
 #include "irme/response/detail/kernel.hpp"
+#include "irme/response/detail/lanes.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -13,14 +13,10 @@ namespace irme::response::detail {
 namespace {
 
 // The kernel is written once for a lane type V: double (one wavenumber) or v8d (eight
-// wavenumbers in the lanes of a GCC/Clang vector; AVX-512 and AVX2 clones are chosen at run time
-// where the CPU has them). Every lane performs the scalar code's operations in the scalar code's
-// order (branches become per-lane selects that pick the value the branch would have computed;
-// the file is compiled with -ffp-contract=off, so no clone fuses a multiply and an add), so a
-// wavenumber's amplitudes are the same to the last bit whichever way and on whichever CPU it is
-// solved.
-typedef double v8d __attribute__((vector_size(64)));
-typedef long long v8l __attribute__((vector_size(64)));
+// wavenumbers, detail/lanes.hpp). Every lane performs the scalar code's operations in the scalar
+// code's order (branches become per-lane selects that pick the value the branch would have
+// computed; no fused multiply-adds), so a wavenumber's amplitudes are the same to the last bit
+// whichever way and on whichever CPU it is solved.
 
 [[gnu::always_inline]] inline double lane_abs(double x) { return std::fabs(x); }
 [[gnu::always_inline]] inline v8d lane_abs(v8d x) {
@@ -187,15 +183,9 @@ template <class V, class Stored, class Exp, class Out>
   }
 }
 
-#if defined(__x86_64__) && defined(__GNUC__) && defined(__ELF__)
-#define IRME_KERNEL_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define IRME_KERNEL_CLONES
-#endif
-
 // Eight wavenumbers m[0..7] in the lanes; out[l * n + i] for lane l and layer i.
-IRME_KERNEL_CLONES void kernel_eight(const double* m, const std::vector<KernelLayer>& layers, const double* exp_mh, std::size_t nf,
-                                     LayerAmplitudes* out, v8d* RD) {
+IRME_LANE_CLONES void kernel_eight(const double* m, const std::vector<KernelLayer>& layers, const double* exp_mh, std::size_t nf,
+                                   LayerAmplitudes* out, v8d* RD) {
   const std::size_t n = layers.size();
   v8d mv;
   std::memcpy(&mv, m, sizeof mv);
@@ -210,15 +200,20 @@ IRME_KERNEL_CLONES void kernel_eight(const double* m, const std::vector<KernelLa
   kernel_lanes<v8d>(mv, layers, exp_of, RD, store);
 }
 
+// One wavenumber; out[i] for layer i.
+void kernel_one(double m, const std::vector<KernelLayer>& layers, const double* exp_mh, LayerAmplitudes* out,
+                std::vector<double>& work) {
+  work.resize(8 * layers.size());
+  const auto store = [&](std::size_t i, double d1, double d2, double u1, double u2) { out[i] = {d1, d2, u1, u2}; };
+  kernel_lanes<double>(m, layers, [&](std::size_t i) { return exp_mh[i]; }, work.data(), store);
+}
+
 }  // namespace
 
 void solve_kernel(double m, const std::vector<KernelLayer>& layers, const double* exp_mh,
                   std::vector<LayerAmplitudes>& out, std::vector<double>& work) {
-  const std::size_t n = layers.size();
-  out.resize(n);
-  work.resize(8 * n);
-  const auto store = [&](std::size_t i, double d1, double d2, double u1, double u2) { out[i] = {d1, d2, u1, u2}; };
-  kernel_lanes<double>(m, layers, [&](std::size_t i) { return exp_mh[i]; }, work.data(), store);
+  out.resize(layers.size());
+  kernel_one(m, layers, exp_mh, out.data(), work);
 }
 
 void solve_kernels(const double* m, std::size_t count, const std::vector<KernelLayer>& layers, const double* exp_mh,
@@ -227,11 +222,7 @@ void solve_kernels(const double* m, std::size_t count, const std::vector<KernelL
   const auto RD = std::make_unique<v8d[]>(8 * n);  // array new: aligned to the vector
   std::size_t j = 0;
   for (; j + 8 <= count; j += 8) kernel_eight(m + j, layers, exp_mh + j * nf, nf, out + j * n, RD.get());
-  std::vector<LayerAmplitudes> one;
-  for (; j < count; ++j) {
-    solve_kernel(m[j], layers, exp_mh + j * nf, one, work);
-    std::copy(one.begin(), one.end(), out + j * n);
-  }
+  for (; j < count; ++j) kernel_one(m[j], layers, exp_mh + j * nf, out + j * n, work);
 }
 
 }  // namespace irme::response::detail

@@ -17,6 +17,7 @@
 #include "irme/response/detail/grid.hpp"
 #include "irme/response/detail/half_space.hpp"
 #include "irme/response/detail/kernel.hpp"
+#include "irme/response/detail/lanes.hpp"
 #include "irme/response/detail/surface.hpp"
 
 namespace irme::response {
@@ -24,6 +25,8 @@ namespace irme::response {
 using detail::KernelLayer;
 using detail::KernelValues;
 using detail::LayerAmplitudes;
+using detail::v4d;
+using detail::v8d;
 
 namespace {
 
@@ -48,68 +51,13 @@ inline double dot(const double* a, const double* b, std::size_t n) {
   return (s0 + s1) + (s2 + s3);
 }
 
-// The four stress integrals of one pair over one node range in one pass: Σ v_S·w0, Σ v_T·w1,
-// Σ v_Σ·w0, Σ v_D·w2, each summed as dot() sums (accumulator k takes the nodes i ≡ k mod 4, then
-// (s0 + s1) + (s2 + s3)), so the results are dot()'s to the last bit. Written with four-lane
-// vectors (GCC/Clang vector extensions; lane k is accumulator k), so that the seven streams do
-// not spill registers; on x86-64 an AVX2 clone is chosen at run time where the CPU has it (no
-// FMA: every lane rounds as the scalar code, so the result does not depend on the CPU).
-// n is a multiple of 4 (kKernelOrder or kCoarseKernelOrder nodes per panel).
-typedef double v4d __attribute__((vector_size(32)));
-#if defined(__x86_64__) && defined(__GNUC__) && defined(__ELF__)
-#define IRME_DOT_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define IRME_DOT_CLONES
-#endif
-IRME_DOT_CLONES void dot_stress(const double* vS, const double* vT, const double* vSig, const double* vD, const double* w0,
-                                const double* w1, const double* w2, std::size_t n, double out[4]) {
-  static_assert(detail::kKernelOrder % 4 == 0 && detail::kCoarseKernelOrder % 4 == 0);
-  v4d a = {0, 0, 0, 0}, b = a, c = a, d = a;
-  for (std::size_t i = 0; i + 4 <= n; i += 4) {
-    v4d w, x, y, sT, wT, sD, wD;
-    std::memcpy(&w, w0 + i, sizeof w);
-    std::memcpy(&x, vS + i, sizeof x);
-    std::memcpy(&y, vSig + i, sizeof y);
-    std::memcpy(&sT, vT + i, sizeof sT);
-    std::memcpy(&wT, w1 + i, sizeof wT);
-    std::memcpy(&sD, vD + i, sizeof sD);
-    std::memcpy(&wD, w2 + i, sizeof wD);
-    a += x * w;
-    c += y * w;
-    b += sT * wT;
-    d += sD * wD;
-  }
-  out[0] = (a[0] + a[1]) + (a[2] + a[3]);
-  out[1] = (b[0] + b[1]) + (b[2] + b[3]);
-  out[2] = (c[0] + c[1]) + (c[2] + c[3]);
-  out[3] = (d[0] + d[1]) + (d[2] + d[3]);
-}
-
-// The two integrals of the vertical strain, Σ v_S·w0 and Σ v_Σ·w0 (as dot_stress()).
-IRME_DOT_CLONES void dot_vertical(const double* vS, const double* vSig, const double* w0, std::size_t n, double out[2]) {
-  v4d a = {0, 0, 0, 0}, c = a;
-  for (std::size_t i = 0; i + 4 <= n; i += 4) {
-    v4d w, x, y;
-    std::memcpy(&w, w0 + i, sizeof w);
-    std::memcpy(&x, vS + i, sizeof x);
-    std::memcpy(&y, vSig + i, sizeof y);
-    a += x * w;
-    c += y * w;
-  }
-  out[0] = (a[0] + a[1]) + (a[2] + a[3]);
-  out[1] = (c[0] + c[1]) + (c[2] + c[3]);
-}
-
-// The same sums for two pairs A and B of one station at once, in the lanes of an eight-double
-// vector: lanes 0–3 are A's accumulators, lanes 4–7 B's, each as in dot_stress/dot_vertical, so
-// each pair's sums are those functions' to the last bit (an AVX-512 clone does both pairs in one
-// instruction where the AVX2 and default ones need two).
-typedef double v8d __attribute__((vector_size(64)));
-#if defined(__x86_64__) && defined(__GNUC__) && defined(__ELF__)
-#define IRME_LANE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define IRME_LANE_CLONES
-#endif
+// The stress integrals of two pairs A and B of one station over one node range in one pass:
+// Σ v_S·w0, Σ v_T·w1, Σ v_Σ·w0, Σ v_D·w2 (vertical points: the first and third), each summed as
+// dot() sums (accumulator k takes the nodes i ≡ k mod 4, then (s0 + s1) + (s2 + s3)), so each
+// pair's results are dot()'s to the last bit whatever the other pair is. In the lanes of an
+// eight-double vector (detail/lanes.hpp): lanes 0–3 are A's accumulators, lanes 4–7 B's; a lone
+// pair is computed as both A and B. n is a multiple of 4 (kKernelOrder or kCoarseKernelOrder
+// nodes per panel).
 [[gnu::always_inline]] inline v8d two(const double* a, const double* b) {
   v4d x, y;
   std::memcpy(&x, a, sizeof x);
@@ -122,6 +70,7 @@ typedef double v8d __attribute__((vector_size(64)));
 }
 IRME_LANE_CLONES void dot_vertical_two(const double* vS, const double* vSig, const double* wA, const double* wB, std::size_t n,
                                        double outA[2], double outB[2]) {
+  static_assert(detail::kKernelOrder % 4 == 0 && detail::kCoarseKernelOrder % 4 == 0);
   v8d a = {}, c = {};
   for (std::size_t i = 0; i + 4 <= n; i += 4) {
     const v8d w = two(wA + i, wB + i), x = two(vS + i, vS + i), y = two(vSig + i, vSig + i);
@@ -153,8 +102,7 @@ IRME_LANE_CLONES void dot_stress_two(const double* vS, const double* vT, const d
 // amplitudes of its layer (minus the top layer's half-space for a residual station), the modes at
 // its local coordinates, the surface's half-space subtracted, stored at out[q·N + j] for the
 // quantities q some pair integrates. Eight (or four) nodes at a time in vector lanes, each lane
-// doing the one-node operations in their order (the same values to the last bit; AVX-512 and
-// AVX2 clones, no fused multiply-adds: see src/irme/CMakeLists.txt).
+// doing the one-node operations in their order (the same values to the last bit).
 struct StationNodes {
   const detail::KernelLayer* layer_material;
   const detail::LayerAmplitudes* amps;  // [node · n_layers + layer]
@@ -302,7 +250,6 @@ struct ResponseModel::Impl {
   std::vector<detail::HalfSpaceCoefficients> half_space_coef;
 
   // Scratch (solve() is const but reuses these; one object per thread).
-  mutable std::vector<LayerAmplitudes> amps;
   mutable std::vector<LayerAmplitudes> all_amps;  // [node * n_layers + layer]
   mutable std::vector<double> work;
   mutable std::vector<std::array<double, 4>> integrals;  // per pair: S, T, Σ, D
@@ -627,7 +574,7 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
   for (auto& a : acc) a.fill(0.0);
   const bool displacements = options.displacements;
   // The stress integrals of every pair (first panel f and geometric panels g summed apart, then
-  // added): two consecutive pairs of one station at once where they need the same integrals.
+  // added), two consecutive pairs of one station at once.
   integrals.resize(pairs.size());
   for (std::size_t k = 0; k < pairs.size();) {
     const Pair& pr = pairs[k];
@@ -642,45 +589,28 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
     const bool vertical = points[pr.point].vertical_only;
     const std::size_t o[2] = {pst.f_node, pst.g_node}, len[2] = {pst.f_nodes, pst.g_nodes};
     const detail::RadialWeights& WA = radial[pr.radial];
-    if (k + 1 < pairs.size() && pairs[k + 1].station == pr.station && points[pairs[k + 1].point].vertical_only == vertical) {
-      const detail::RadialWeights& WB = radial[pairs[k + 1].radial];
-      auto& J = integrals[k + 1];
-      double fA[4] = {}, gA[4] = {}, fB[4] = {}, gB[4] = {};
-      double* resA[2] = {fA, gA};
-      double* resB[2] = {fB, gB};
-      for (int seg = 0; seg < 2; ++seg) {
-        const std::size_t q = o[seg];
-        if (vertical) {
-          dot_vertical_two(v + 2 * N + q, v + 4 * N + q, WA.w0.data() + q, WB.w0.data() + q, len[seg], resA[seg], resB[seg]);
-        } else {
-          dot_stress_two(v + 2 * N + q, v + 3 * N + q, v + 4 * N + q, v + 5 * N + q, WA.w0.data() + q, WA.w1.data() + q,
-                         WA.w2.data() + q, WB.w0.data() + q, WB.w1.data() + q, WB.w2.data() + q, len[seg], resA[seg], resB[seg]);
-        }
-      }
+    // The next pair goes along when it is of the same station and kind; a lone pair is its own B.
+    const bool both = k + 1 < pairs.size() && pairs[k + 1].station == pr.station && points[pairs[k + 1].point].vertical_only == vertical;
+    const detail::RadialWeights& WB = both ? radial[pairs[k + 1].radial] : WA;
+    double fA[4] = {}, gA[4] = {}, fB[4] = {}, gB[4] = {};
+    double* resA[2] = {fA, gA};
+    double* resB[2] = {fB, gB};
+    for (int seg = 0; seg < 2; ++seg) {
+      const std::size_t q = o[seg];
       if (vertical) {
-        I = {fA[0] + gA[0], 0.0, fA[1] + gA[1], 0.0};
-        J = {fB[0] + gB[0], 0.0, fB[1] + gB[1], 0.0};
+        dot_vertical_two(v + 2 * N + q, v + 4 * N + q, WA.w0.data() + q, WB.w0.data() + q, len[seg], resA[seg], resB[seg]);
       } else {
-        I = {fA[0] + gA[0], fA[1] + gA[1], fA[2] + gA[2], fA[3] + gA[3]};
-        J = {fB[0] + gB[0], fB[1] + gB[1], fB[2] + gB[2], fB[3] + gB[3]};
+        dot_stress_two(v + 2 * N + q, v + 3 * N + q, v + 4 * N + q, v + 5 * N + q, WA.w0.data() + q, WA.w1.data() + q,
+                       WA.w2.data() + q, WB.w0.data() + q, WB.w1.data() + q, WB.w2.data() + q, len[seg], resA[seg], resB[seg]);
       }
-      k += 2;
-      continue;
     }
-    if (vertical) {
-      double f[2], g[2];
-      dot_vertical(v + 2 * N + o[0], v + 4 * N + o[0], WA.w0.data() + o[0], len[0], f);
-      dot_vertical(v + 2 * N + o[1], v + 4 * N + o[1], WA.w0.data() + o[1], len[1], g);
-      I = {f[0] + g[0], 0.0, f[1] + g[1], 0.0};
-    } else {
-      double f[4], g[4];
-      double* res[2] = {f, g};
-      for (int seg = 0; seg < 2; ++seg)
-        dot_stress(v + 2 * N + o[seg], v + 3 * N + o[seg], v + 4 * N + o[seg], v + 5 * N + o[seg], WA.w0.data() + o[seg],
-                   WA.w1.data() + o[seg], WA.w2.data() + o[seg], len[seg], res[seg]);
-      I = {f[0] + g[0], f[1] + g[1], f[2] + g[2], f[3] + g[3]};
-    }
-    ++k;
+    const auto sums = [&](const double* f, const double* g) -> std::array<double, 4> {
+      if (vertical) return {f[0] + g[0], 0.0, f[1] + g[1], 0.0};
+      return {f[0] + g[0], f[1] + g[1], f[2] + g[2], f[3] + g[3]};
+    };
+    I = sums(fA, gA);
+    if (both) integrals[k + 1] = sums(fB, gB);
+    k += both ? 2 : 1;
   }
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const Pair& pr = pairs[k];
