@@ -109,6 +109,7 @@ void run_design_command(const DesignOptions& o) {
   irme::cli::check_report_option(o.report, project.input_files);
   DesignRunOptions ro;
   ro.exact = o.exact;
+  ro.threads = o.threads;
   if (o.progress && !o.quiet) {
     const std::size_t total = project.increments();
     const std::size_t step = total >= 20 ? total / 20 : 1;
@@ -181,7 +182,7 @@ const irme::cli::CommandRegistrar registrar(70, [](CLI::App& app) {
                   "0 = the deterministic run)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", opts->seed, "Seed of the random streams (default: the block's \"seed\", 1)");
-  cmd->add_option("--threads", opts->threads, "Threads for the realisations (default 0 = all cores); outputs do not depend on it");
+  cmd->add_option("--threads", opts->threads, "Threads (default 0 = all cores): the realisations of a Monte Carlo run, or a deterministic run's reference solves and axle groups; outputs do not depend on it");
   cmd->callback([opts] { run_design_command(*opts); });
 });
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <complex>
 #include <cstdio>
 #include <filesystem>
@@ -301,6 +302,41 @@ TEST(ClimateModel, KeptHoursAreTheFullRunsValues) {
   EXPECT_NE(full.at(110, 0), full.at(kHoursPerYear + 5010, 0));  // not a constant field
   EXPECT_THROW(some.at(99, 0), std::out_of_range);
   EXPECT_THROW(some.at_depth(kHoursPerYear + 5048, 0.1), std::out_of_range);
+}
+
+// A window's statistics (what the design run keeps of its first year) are the full run's mean and
+// minimum over the window at each depth, whether the window's hours are kept, stepped or copied
+// from a converged year.
+TEST(ClimateModel, WindowStatisticsAreTheFullRunsMeanAndMinimum) {
+  ClimateSpec spec;
+  spec.weather = read_weather(kSacramento);
+  spec.deep_depth_m = 4.0;
+  const std::vector<ThermalLayer> layers{{"asphalt", 0.15, {1.5, 2.1e6}, std::nullopt}, {"base", 1.0, {1.6, 2.0e6}, std::nullopt}};
+  const std::vector<double> depths{0.0, 0.05, 0.15, 0.4};
+  const int years = 6;
+  const auto full = compute_temperatures(layers, spec, years, depths);
+  ASSERT_LT(full.stepped_hours(), full.hours());  // later years are copies
+  std::vector<bool> keep(full.hours(), false);
+  for (std::size_t h = 4000; h < 4010; ++h) keep[h] = true;
+  for (const std::size_t first : {std::size_t(3000), std::size_t(4 * kHoursPerYear + 1234)}) {
+    WindowStatistics w;
+    w.first_hour = first;
+    w.hours = kHoursPerYear;
+    const auto some = compute_temperatures(layers, spec, years, depths, {}, &keep, &w);
+    ASSERT_EQ(w.mean_C.size(), depths.size());
+    for (std::size_t d = 0; d < depths.size(); ++d) {
+      double sum = 0.0, lowest = std::numeric_limits<double>::infinity();
+      for (std::size_t h = first; h < first + kHoursPerYear; ++h) {
+        sum += full.at(h, d);
+        lowest = std::min(lowest, full.at(h, d));
+      }
+      EXPECT_EQ(w.mean_C[d], sum / double(kHoursPerYear)) << first << " " << d;
+      EXPECT_EQ(w.min_C[d], lowest) << first << " " << d;
+    }
+    EXPECT_FALSE(some.kept(first));
+    EXPECT_EQ(some.at(4005, 1), full.at(4005, 1));
+  }
+  EXPECT_LT(full.at(3000 + 24 * 200, 0) - full.at(3000 + 24 * 20, 0), -1.0);  // a year with seasons: the minimum is not trivial
 }
 
 }  // namespace

@@ -174,6 +174,32 @@ TEST(DesignExact, FastMethodWithinHalfAPercentOfBruteForceOnTheExample) {
   expect_fast_near_exact(fast, exact, "example, 2 years");
 }
 
+// A run's own threads (DesignRunOptions::threads: the reference solves and the axle groups of a
+// period on a TaskTeam) give the single-threaded run's results to the last bit.
+TEST(DesignThreads, TwoThreadsGiveTheSingleThreadedRunBitForBit) {
+  DesignProject p = example_first_years(2.0);
+  irme::design::DesignRunOptions o;
+  o.temperatures = irme::design::precompute_temperatures(p);
+  const auto one = irme::design::run_design(p, o);
+  o.threads = 2;
+  const auto two = irme::design::run_design(p, o);
+  ASSERT_TRUE(one.usable && two.usable);
+  ASSERT_EQ(one.increments.size(), two.increments.size());
+  ASSERT_EQ(one.periods.size(), two.periods.size());
+  for (std::size_t k = 0; k < one.increments.size(); ++k) {
+    const auto &a = one.increments[k], &b = two.increments[k];
+    EXPECT_EQ(a.damage, b.damage) << k;
+    EXPECT_EQ(a.rut_m, b.rut_m) << k;
+    EXPECT_EQ(a.pwc_percent, b.pwc_percent) << k;
+    EXPECT_EQ(a.E_min_MPa, b.E_min_MPa) << k;
+  }
+  for (std::size_t k = 0; k < one.periods.size(); ++k) {
+    EXPECT_EQ(one.periods[k].critical_microstrain, two.periods[k].critical_microstrain) << k;
+    EXPECT_EQ(one.periods[k].damage_increment, two.periods[k].damage_increment) << k;
+  }
+  EXPECT_EQ(one.solves, two.solves);
+}
+
 // The design's solves use 8 kernel nodes per wavenumber panel (response::SolverOptions::
 // kernel_order); the response engine's default 12 gives the same final damage, PWC and rut to
 // 1e-5 relative on the example's first 2 years (the fast-vs-exact bound above is 250 times wider).

@@ -5,6 +5,8 @@
 //     below 0.05 °C with the difference between the shared run's mesh and a finer one);
 //   - the mean structure's thermal layering for a realisation with both asphalt lifts 20 % thicker
 //     (two standard deviations at CoV 0.10): worst difference below 0.05 °C, mean below 0.01 °C.
+// The shared history is compared at the hours it keeps, those its runs read (every period of
+// every increment).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -90,12 +92,18 @@ TEST(SharedClimate, DepthInterpolationErrorIsBelowOneHundredthOfADegree) {
   // The shared history itself (its own mesh, with nodes on the grid only) against that run: the
   // interpolation plus the difference of two meshes, at the level of the mesh's own convergence
   // error (docs/climate.md: 0.022 °C when the mesh and the step are halved).
+  // The shared history keeps the hours the run reads (those of its periods).
   const auto shared = ds::precompute_temperatures(c.project);
   double worst_shared = 0.0;
-  for (std::int64_t h = 0; h < c.hours; ++h)
+  std::int64_t compared = 0;
+  for (std::int64_t h = 0; h < c.hours; ++h) {
+    if (!shared->has(h)) continue;
+    ++compared;
     for (std::size_t m = 0; m < mids.size(); ++m)
       worst_shared = std::max(
           worst_shared, std::fabs(shared->at(h, mids[m]) - run.at(static_cast<std::size_t>(h + c.offset), 2 * m + 1)));
+  }
+  EXPECT_GE(compared, 12 * 24);  // every period of the year's increments
   EXPECT_LT(worst_shared, 0.05);
 }
 
@@ -111,13 +119,18 @@ TEST(SharedClimate, ThickerAsphaltChangesTemperaturesAtTheSameDepthsByLessThanFi
   const int years = static_cast<int>((c.offset + c.hours + cl::kHoursPerYear - 1) / cl::kHoursPerYear);
   const auto own = cl::compute_temperatures(thick, c.project.temperature.climate, years, depths);
   double worst = 0.0, sum = 0.0;
-  for (std::int64_t h = 0; h < c.hours; ++h)
+  std::int64_t compared = 0;  // the hours the shared history keeps (its run's periods)
+  for (std::int64_t h = 0; h < c.hours; ++h) {
+    if (!shared->has(h)) continue;
+    ++compared;
     for (std::size_t d = 0; d < depths.size(); ++d) {
       const double e = std::fabs(shared->at(h, depths[d]) - own.at(static_cast<std::size_t>(h + c.offset), d));
       worst = std::max(worst, e);
       sum += e;
     }
+  }
+  EXPECT_GE(compared, 12 * 24);
   EXPECT_LT(worst, 0.05);
-  EXPECT_LT(sum / double(c.hours * std::int64_t(depths.size())), 0.01);
+  EXPECT_LT(sum / double(compared * std::int64_t(depths.size())), 0.01);
   EXPECT_GT(worst, 0.005);  // the layering does matter: the bound is not met trivially
 }

@@ -240,8 +240,14 @@ std::vector<double> default_depths(const std::vector<ThermalLayer>& layers,
 // the surface balance has no solution (non-finite weather cannot reach here).
 // `keep_hour` (optional, one flag per reported hour): keep only the flagged hours (the model
 // still runs through every hour; a caller that reads a few days of each year saves the storage).
+// `window` (optional): per-depth statistics of the reported hours [first_hour, first_hour + hours)
+// whether kept or not (mean_C and min_C are filled, one value per depth of the history, °C).
+struct WindowStatistics {
+  std::size_t first_hour = 0, hours = 0;
+  std::vector<double> mean_C, min_C;
+};
 TemperatureHistory compute_temperatures(const std::vector<ThermalLayer>& layers, const ClimateSpec& spec, int years,
                                         const std::vector<double>& depths_m, const SolverOptions& options = {},
-                                        const std::vector<bool>* keep_hour = nullptr);
+                                        const std::vector<bool>* keep_hour = nullptr, WindowStatistics* window = nullptr);
 
 }  // namespace irme::climate

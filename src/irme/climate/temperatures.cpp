@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 
 #include "irme/climate/climate.hpp"
@@ -89,7 +90,7 @@ std::vector<double> default_depths(const std::vector<ThermalLayer>& layers, cons
 
 TemperatureHistory compute_temperatures(const std::vector<ThermalLayer>& layers, const ClimateSpec& spec, int years,
                                         const std::vector<double>& depths_in, const SolverOptions& options,
-                                        const std::vector<bool>* keep_hour) {
+                                        const std::vector<bool>* keep_hour, WindowStatistics* window) {
   if (years < 1 || years > 200) throw InputError("--years", fmt::format("must be 1..200, got {}", years));
   if (depths_in.empty()) throw InputError("--depths", "no depth to report");
   std::vector<double> depths = depths_in;
@@ -113,6 +114,23 @@ TemperatureHistory compute_temperatures(const std::vector<ThermalLayer>& layers,
   const auto wanted = [&](std::size_t h) { return !keep_hour || (*keep_hour)[h]; };
   std::vector<double> values((keep_hour ? kept_hours.size() : hours) * nd);
   std::size_t next_row = 0;  // row of the next kept hour
+  // The window's statistics, from every reported hour's row in hour order.
+  const std::size_t w0 = window ? window->first_hour : 0, w1 = window ? std::min(hours, w0 + window->hours) : 0;
+  if (window) {
+    if (w1 <= w0) throw std::logic_error("compute_temperatures: an empty statistics window");
+    window->mean_C.assign(nd, 0.0);
+    window->min_C.assign(nd, std::numeric_limits<double>::infinity());
+  }
+  const auto in_window = [&](std::size_t h) { return h >= w0 && h < w1; };
+  const auto account = [&](std::size_t h, const double* row) {
+    if (!in_window(h)) return;
+    for (std::size_t d = 0; d < nd; ++d) {
+      window->mean_C[d] += row[d];
+      window->min_C[d] = std::min(window->min_C[d], row[d]);
+    }
+    if (h + 1 == w1)
+      for (double& m : window->mean_C) m /= double(w1 - w0);
+  };
 
   if (spec.source == ClimateSpec::Source::temperatures_at_depth) {
     const auto& table = spec.depth_table;
@@ -128,11 +146,13 @@ TemperatureHistory compute_temperatures(const std::vector<ThermalLayer>& layers,
                                    "years, hours 0 .. 8760*k-1, repeats)",
                                    th.front(), last, hours - 1));
     const std::size_t period = whole_years ? th.size() : hours;
+    std::vector<double> scratch(nd);
     for (std::size_t h = 0; h < hours; ++h) {
-      if (!wanted(h)) continue;
+      if (!wanted(h) && !in_window(h)) continue;
       const double t = double(h % period);
-      const std::size_t row = next_row++;
-      for (std::size_t d = 0; d < nd; ++d) values[row * nd + d] = table.at(t, depths[d]);
+      double* row = wanted(h) ? values.data() + (next_row++) * nd : scratch.data();
+      for (std::size_t d = 0; d < nd; ++d) row[d] = table.at(t, depths[d]);
+      account(h, row);
     }
     return result(std::move(values));
   }
@@ -187,28 +207,41 @@ TemperatureHistory compute_temperatures(const std::vector<ThermalLayer>& layers,
   }
   for (std::size_t s = 0; s < spin; ++s) step(s);
   const bool reuse = options.periodic_tolerance_C >= 0.0 && hours > P;
-  std::vector<double> cycle;  // the reported temperatures of each hour of the current cycle (P × nd)
-  if (reuse) cycle.resize(P * nd);
+  // The reported temperatures of the current cycle's hours at the positions c (hour mod P) a
+  // later cycle may copy: those of a kept or window hour after the first cycle (P_used × nd).
+  std::vector<std::size_t> slot;  // cycle position -> row of `cycle`, or kNone
+  constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+  std::vector<double> cycle;
+  if (reuse) {
+    slot.assign(P, kNone);
+    std::size_t used = 0;
+    for (std::size_t h = P; h < hours; ++h)
+      if ((wanted(h) || in_window(h)) && slot[h % P] == kNone) slot[h % P] = used++;
+    cycle.resize(used * nd);
+  }
+  std::vector<double> scratch(nd);
   ConductionState cycle_start = T;
   std::size_t stepped = hours;
   for (std::size_t h = 0; h < hours; ++h) {
     step(h);
-    if (!reuse) {
-      if (wanted(h)) row_of_state(values.data() + (next_row++) * nd);
-      continue;
+    const std::size_t c = reuse ? h % P : 0;
+    double* row = reuse && slot[c] != kNone ? cycle.data() + slot[c] * nd : wanted(h) ? values.data() + next_row * nd : scratch.data();
+    const bool needed = wanted(h) || in_window(h) || (reuse && slot[c] != kNone);
+    if (needed) row_of_state(row);
+    if (wanted(h)) {
+      double* out = values.data() + (next_row++) * nd;
+      if (out != row) std::copy(row, row + nd, out);
     }
-    const std::size_t c = h % P;
-    double* row = cycle.data() + c * nd;
-    row_of_state(row);
-    if (wanted(h)) std::copy(row, row + nd, values.data() + (next_row++) * nd);
-    if (c + 1 < P) continue;
+    if (needed) account(h, row);
+    if (!reuse || c + 1 < P) continue;
     const double change = std::max((model.node_temperatures(T) - model.node_temperatures(cycle_start)).cwiseAbs().maxCoeff(),
                                    std::fabs(T.surface_C - cycle_start.surface_C));
     if (change <= options.periodic_tolerance_C) {
       for (std::size_t k = h + 1; k < hours; ++k) {
-        if (!wanted(k)) continue;
-        const double* from = cycle.data() + (k % P) * nd;
-        std::copy(from, from + nd, values.data() + (next_row++) * nd);
+        if (!wanted(k) && !in_window(k)) continue;
+        const double* from = cycle.data() + slot[k % P] * nd;
+        if (wanted(k)) std::copy(from, from + nd, values.data() + (next_row++) * nd);
+        account(k, from);
       }
       stepped = h + 1;
       break;

@@ -10,6 +10,7 @@
 #include <fmt/core.h>
 
 #include "irme/core/error.hpp"
+#include "irme/core/task_team.hpp"
 #include "irme/design/design.hpp"
 #include "irme/engine/bracket_strains.hpp"
 #include "irme/engine/driver.hpp"
@@ -68,22 +69,44 @@ struct UnboundRut {
   bool subgrade = false;
 };
 
+// Run hour (from 00:00 of the start date) of hour j of period q on day dd of the run: a period
+// starting earlier in the day than the first period belongs to the next calendar day.
+std::int64_t period_run_hour(const DesignProject& p, std::size_t q, std::int64_t dd, int j) {
+  const auto& per = p.time.periods[q];
+  const std::int64_t day = dd + (per.start_hour < p.time.periods.front().start_hour ? 1 : 0);
+  const int clock = per.start_hour + j;
+  return (day + clock / 24) * 24 + clock % 24;
+}
+
 }  // namespace
 
 namespace {
 
 // The climate model's history seen from the run: run hour h (from 00:00 of the start date) is
 // climate hour (day_of_year(start) − 1)·24 + h (365-day years, as the climate model).
+// The run's first year is not kept: its statistics per depth of the history are (first_year
+// interpolates the mean linearly in depth, and takes the colder of the two depths' coldest hours,
+// which no interpolated hour is colder than).
 class ClimateTemperatures : public engine::HourlyTemperatures {
  public:
-  ClimateTemperatures(std::shared_ptr<const climate::TemperatureHistory> h, std::int64_t offset)
-      : history_(std::move(h)), offset_(offset) {}
+  ClimateTemperatures(std::shared_ptr<const climate::TemperatureHistory> h, std::int64_t offset, climate::WindowStatistics first_year)
+      : history_(std::move(h)), offset_(offset), year_(std::move(first_year)) {}
   std::int64_t hours() const override { return static_cast<std::int64_t>(history_->hours()) - offset_; }
   double at(std::int64_t hour, double z) const override { return history_->at_depth(static_cast<std::size_t>(hour + offset_), z); }
+  bool has(std::int64_t hour) const override { return hour >= 0 && hour < hours() && history_->kept(static_cast<std::size_t>(hour + offset_)); }
+  YearSummary first_year(double z) const override {
+    const auto& d = history_->depths_m();
+    if (z <= d.front()) return {year_.mean_C.front(), year_.min_C.front()};
+    if (z >= d.back()) return {year_.mean_C.back(), year_.min_C.back()};
+    const std::size_t i = static_cast<std::size_t>(std::upper_bound(d.begin(), d.end(), z) - d.begin());
+    const double w = (z - d[i - 1]) / (d[i] - d[i - 1]);
+    return {year_.mean_C[i - 1] + w * (year_.mean_C[i] - year_.mean_C[i - 1]), std::min(year_.min_C[i - 1], year_.min_C[i])};
+  }
 
  private:
   std::shared_ptr<const climate::TemperatureHistory> history_;
   std::int64_t offset_;
+  climate::WindowStatistics year_;
 };
 
 }  // namespace
@@ -111,27 +134,31 @@ std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const 
     const std::int64_t offset = std::int64_t(day_of_year(p.time.start) - 1) * 24;
     const std::int64_t hours_needed = offset + (p.life_days() + 2) * 24;
     const int years = static_cast<int>((hours_needed + climate::kHoursPerYear - 1) / climate::kHoursPerYear);
-    // Only the hours the run reads are kept (the model still steps through every hour): the first
-    // year (aging's driving temperature), and for each increment the days its periods read — the
-    // representative day and the two after it (periods after midnight, hours past 24:00), or every
-    // day of the increment and the two after it for increment-mean temperatures and temperature classes.
+    // Only the hours the run reads are kept (the model still steps through every hour): the hours
+    // of every period on the days it reads — the representative day, or every day of the
+    // increment for increment-mean temperatures and temperature classes (run_design's hour
+    // rule); the first year (aging's driving temperature, the responders' layout) as statistics.
     const std::size_t reported = static_cast<std::size_t>(years) * climate::kHoursPerYear;
     std::vector<bool> keep(reported, false);
-    const auto keep_days = [&](std::int64_t first, std::int64_t last) {
-      for (std::int64_t h = offset + first * 24; h < offset + (last + 1) * 24; ++h)
-        if (h >= 0 && h < std::int64_t(reported)) keep[static_cast<std::size_t>(h)] = true;
+    const auto keep_hour = [&](std::int64_t run_hour) {
+      const std::int64_t h = offset + run_hour;
+      if (h >= 0 && h < std::int64_t(reported)) keep[static_cast<std::size_t>(h)] = true;
     };
-    keep_days(0, 364);
+    const bool every_day = p.time.increment_mean_temperatures || p.time.temperature_classes > 0;
     for (std::size_t inc = 0; inc < p.increments(); ++inc) {
       const std::int64_t d0 = std::int64_t(inc) * p.time.increment_days;
       const std::int64_t d1 = std::min<std::int64_t>(d0 + p.time.increment_days, p.life_days());
       const std::int64_t mid = d0 + (d1 - d0) / 2;
-      if (p.time.increment_mean_temperatures || p.time.temperature_classes > 0) keep_days(d0, d1 + 1);
-      else keep_days(mid, mid + 2);
+      for (std::size_t q = 0; q < p.time.periods.size(); ++q)
+        for (std::int64_t dd = every_day ? d0 : mid; dd < (every_day ? d1 : mid + 1); ++dd)
+          for (int j = 0; j < p.time.periods[q].hours; ++j) keep_hour(period_run_hour(p, q, dd, j));
     }
+    climate::WindowStatistics first_year;
+    first_year.first_hour = static_cast<std::size_t>(offset);
+    first_year.hours = 8760;
     auto history = std::make_shared<const climate::TemperatureHistory>(
-        climate::compute_temperatures(layers, p.temperature.climate, years, depths, climate_options, &keep));
-    return std::make_shared<ClimateTemperatures>(std::move(history), offset);
+        climate::compute_temperatures(layers, p.temperature.climate, years, depths, climate_options, &keep, &first_year));
+    return std::make_shared<ClimateTemperatures>(std::move(history), offset, std::move(first_year));
   }
   auto spec = std::make_shared<simulate::TemperatureSpec>(p.temperature.spec);
   // A table's last hour may be any finite number (it covers the life; checked when read): only
@@ -261,7 +288,6 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     throw InputError("/traffic/volume", e.what());
   }
   const auto& periods = p.time.periods;
-  const int first_start = periods.front().start_hour;
   std::vector<std::vector<double>> passes(periods.size(), std::vector<double>(G));  // per truck of the day
   std::vector<double> period_truck_share(periods.size());
   for (std::size_t q = 0; q < periods.size(); ++q) {
@@ -300,15 +326,9 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
   std::vector<double> z_third(A), first_year_mean(A), first_year_min(A);
   for (std::size_t a = 0; a < A; ++a) {
     z_third[a] = materials::layer_evaluation_depth_m(top[a], h[a]);
-    const std::int64_t hours = std::min<std::int64_t>(8760, temps->hours());
-    double sum = 0.0, lowest = std::numeric_limits<double>::infinity();
-    for (std::int64_t k = 0; k < hours; ++k) {
-      const double t = temps->at(k, z_third[a]);
-      sum += t;
-      lowest = std::min(lowest, t);
-    }
-    first_year_mean[a] = sum / double(hours);
-    first_year_min[a] = lowest;
+    const auto year = temps->first_year(z_third[a]);
+    first_year_mean[a] = year.mean_C;
+    first_year_min[a] = year.coldest_C;
   }
   // ---- Aging laws.
   std::vector<materials::AgingLaw> aging(A);
@@ -357,6 +377,29 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
   const int n_classes = p.time.temperature_classes > 0 ? p.time.temperature_classes : (p.time.increment_mean_temperatures ? 1 : 0);
   const std::int64_t start_day = days_from_civil(p.time.start);
   std::vector<std::vector<double>> strains(R);
+  std::vector<response::Structure> ref_structure(R);
+  // The loops of a period on threads (DesignRunOptions::threads): the reference solves, then the
+  // axle groups; every task writes its own outputs, so the run does not depend on the count.
+  TaskTeam team(options.threads);
+  std::vector<std::size_t> group_order(G);  // groups with the most outputs first
+  for (std::size_t g = 0; g < G; ++g) group_order[g] = g;
+  std::stable_sort(group_order.begin(), group_order.end(), [&](std::size_t x, std::size_t y) {
+    return column_weight[x].size() > column_weight[y].size();
+  });
+  struct GroupTerms {  // one group's terms of the period's distress sums
+    std::vector<double> fatigue, fatigue_critical;                 // per asphalt layer
+    std::vector<double> rut;                                       // per sublayer
+    std::vector<double> unbound_critical, unbound_top, unbound_second;  // per unbound rutting model
+  };
+  std::vector<GroupTerms> terms(G);
+  for (auto& t : terms) {
+    t.fatigue.assign(A, 0.0);
+    t.fatigue_critical.assign(A, 0.0);
+    t.rut.assign(sublayers.size(), 0.0);
+    t.unbound_critical.assign(unbound_ruts.size(), 0.0);
+    t.unbound_top.assign(unbound_ruts.size(), 0.0);
+    t.unbound_second.assign(unbound_ruts.size(), 0.0);
+  }
   std::vector<double> E(n), Ei(n), T(n), k(n - 1), bond(n - 1), T_sub(sublayers.size());
   const double inf = std::numeric_limits<double>::infinity();
 
@@ -407,10 +450,8 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     const int doy = cur.doy;
     const double inc_trucks = cur.trucks;
     const auto& q = periods[per];
-    const std::int64_t shift = q.start_hour < first_start ? 1 : 0;  // a period after midnight: the next calendar day
     const auto hour_of = [&](std::int64_t dd, int j) {  // run hour of the period's hour j on day dd
-      const int clock = q.start_hour + j;
-      const std::int64_t hr = (dd + clock / 24) * 24 + clock % 24;
+      const std::int64_t hr = period_run_hour(p, per, dd, j);
       if (hr >= temps->hours())
         throw InputError("/temperature", fmt::format("the temperatures end at hour {}, the run needs hour {}", temps->hours() - 1, hr));
       return hr;
@@ -420,10 +461,10 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     // asphalt layer (ties by day) and cut into C runs of ⌊c·N/C⌋ … ⌊(c+1)·N/C⌋ − 1, coldest first.
     std::vector<std::vector<std::int64_t>> class_days;
     if (n_classes == 0) {
-      class_days.push_back({mid + shift});
+      class_days.push_back({mid});
     } else {
       std::vector<std::int64_t> days;
-      for (std::int64_t dd = d0; dd < d1; ++dd) days.push_back(dd + shift);
+      for (std::int64_t dd = d0; dd < d1; ++dd) days.push_back(dd);
       if (n_classes == 1) {
         class_days.push_back(days);
       } else {
@@ -516,71 +557,110 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         rec.E_max_MPa[i] = std::max(rec.E_max_MPa[i], E[i]);
       }
       const std::vector<double> E_unbound_40 = E;
+      // The reference structures (unbound moduli at each reference load), solved on the team.
       for (std::size_t r = 0; r < R; ++r) {
         unbound(2.0 * refs[r]);
-        const auto st = structure_of(E, k);
-        if (responders.size() <= r) {
-          // Laid out on the stiffest asphalt of the run (see E_stiff), so that a colder period
-          // later does not lay the wavenumber grid out again.
+        ref_structure[r] = structure_of(E, k);
+      }
+      if (responders.empty()) {
+        // Laid out on the stiffest asphalt of the run (see E_stiff), so that a colder period
+        // later does not lay the wavenumber grid out again.
+        std::vector<response::Structure> layout(R);
+        for (std::size_t r = 0; r < R; ++r) {
           std::vector<double> El = E;
           for (std::size_t a = 0; a < A; ++a) El[a] = std::max(E[a], E_stiff[a]);
           unbound_into(El, 2.0 * refs[r]);
-          try {
-            responders.push_back(std::make_unique<engine::GroupResponder>(structure_of(El, k), stations, geometry, offsets, refs[r],
-                                                                          tr.geometry.tyre_pressure_Pa, p.numerics.kernel_order));
-          } catch (const InputError& e) {
-            throw InputError(e.where(), std::string("in the strain model of the design run, computed from the project: ") + e.message());
-          }
+          layout[r] = structure_of(El, k);
         }
+        responders.resize(R);
         try {
-          responders[r]->solve(st, strains[r]);
+          team.run(R, [&](std::size_t r) {
+            responders[r] = std::make_unique<engine::GroupResponder>(layout[r], stations, geometry, offsets, refs[r],
+                                                                     tr.geometry.tyre_pressure_Pa, p.numerics.kernel_order);
+          });
         } catch (const InputError& e) {
-          throw InputError(e.where(), where(std::string("the structure computed from the project: ") + e.message()));
+          responders.clear();
+          throw InputError(e.where(), std::string("in the strain model of the design run, computed from the project: ") + e.message());
         }
-        ++result.solves;
       }
-      brackets.update(strains, *responders[0]);
+      try {
+        team.run(R, [&](std::size_t r) { responders[r]->solve(ref_structure[r], strains[r]); });
+      } catch (const InputError& e) {
+        throw InputError(e.where(), where(std::string("the structure computed from the project: ") + e.message()));
+      }
+      result.solves += R;
       cp.critical_microstrain.assign(n, std::vector<double>(G, kNaN));
       cp.damage_increment.assign(n, 0.0);
       cp.rut_increment_m.assign(n, 0.0);
 
-      // Fatigue (time hardening): each asphalt layer driven by the bottom of its bonded asphalt
-      // group; the period's loads as equivalent loads at the reference strain (exact: MNp ∝ ε^β).
+      // Each group's brackets and its terms of the distress sums (on the team, groups with the
+      // most outputs first); the sums below add the groups in their order.
+      std::vector<std::size_t> fatigue_from(A);  // each asphalt layer: the bottom of its bonded asphalt group
       for (std::size_t a = 0; a < A; ++a) {
         std::size_t gb = a;
         while (gb + 1 < A && !(k[gb] < set.slipped_below_Pa_per_m)) ++gb;
+        fatigue_from[a] = gb;
+      }
+      std::vector<double> group_passes(G);  // the class's passes of each group
+      for (std::size_t g = 0; g < G; ++g) group_passes[g] = day_trucks * passes[per][g];
+      brackets.prepare(strains, *responders[0]);
+      team.run(G, [&](std::size_t task) {
+        const std::size_t g = group_order[task];
+        brackets.update_group(g);
+        if (!(group_passes[g] > 0.0)) return;
+        auto& t = terms[g];
+        // Fatigue (time hardening): the loads as equivalent loads at the reference strain (MNp ∝ ε^β).
+        for (std::size_t a = 0; a < A; ++a) {
+          const auto& fat = layers[a].spec.asphalt.fatigue;
+          const double log_ref = std::log(fat.strain_ref_microstrain), log_floor = std::log(set.strain_floor_microstrain);
+          const Eigen::ArrayXXd le = brackets.log_strain(fatigue_station[fatigue_from[a]], g).max(log_floor);
+          t.fatigue[a] = weighted_sum(g, (-fat.beta * (le - log_ref)).exp());
+          t.fatigue_critical[a] = std::exp(largest(g, le));
+        }
+        // Asphalt rutting (MEPDG, strain hardening): ε_p^(1/k) is additive over loads, so the
+        // loads are equivalent repetitions at the reference strain.
+        for (std::size_t j = 0; j < sublayers.size(); ++j) {
+          const auto& sl = sublayers[j];
+          const double inv_k = 1.0 / materials::mepdg_asphalt_exponent(*layers[sl.layer].asphalt_rutting);
+          const double log_ref = std::log(kRutReferenceStrain * 1e6);
+          const auto le = brackets.log_strain(sl.station, g);
+          t.rut[j] = weighted_sum(g, (le > -inf).select((inv_k * (le - log_ref)).exp(), 0.0));
+        }
+        // Unbound rutting: the repetition-weighted resilient strains.
+        for (std::size_t j = 0; j < unbound_ruts.size(); ++j) {
+          const auto& u = unbound_ruts[j];
+          const Eigen::ArrayXXd e = brackets.strain(u.station_top, g);
+          t.unbound_critical[j] = largest(g, e);
+          t.unbound_top[j] = weighted_sum(g, e.max(0.0));
+          if (u.subgrade) t.unbound_second[j] = weighted_sum(g, brackets.strain(u.station_second, g).max(0.0));
+        }
+      });
+
+      for (std::size_t a = 0; a < A; ++a) {
         const auto& fat = layers[a].spec.asphalt.fatigue;
-        const double log_ref = std::log(fat.strain_ref_microstrain), log_floor = std::log(set.strain_floor_microstrain);
-        const std::size_t st = fatigue_station[gb];
         double dMN_eq = 0.0;
         for (std::size_t g = 0; g < G; ++g) {
-          const double passes_g = day_trucks * passes[per][g] * 1e-6;  // million passes of the group
+          const double passes_g = group_passes[g] * 1e-6;  // million passes of the group
           if (!(passes_g > 0.0)) {
             cp.critical_microstrain[a][g] = 0.0;
             continue;
           }
-          const Eigen::ArrayXXd le = brackets.log_strain(st, g).max(log_floor);
-          dMN_eq += passes_g * weighted_sum(g, (-fat.beta * (le - log_ref)).exp());
-          cp.critical_microstrain[a][g] = std::exp(largest(g, le));
+          dMN_eq += passes_g * terms[g].fatigue[a];
+          cp.critical_microstrain[a][g] = terms[g].fatigue_critical[a];
         }
         const double w1 = materials::damage_after_block(fat, s.damage[a], dMN_eq, fat.strain_ref_microstrain, E[a], Ei[a], T[a],
                                                         p.shift_factor, set.max_damage);
         cp.damage_increment[a] = w1 - s.damage[a];
         trial.damage[a] = w1;
       }
-      // Asphalt rutting (MEPDG, strain hardening): ε_p^(1/k) is additive over loads, so the
-      // period's loads are equivalent repetitions at the reference strain.
       for (std::size_t j = 0; j < sublayers.size(); ++j) {
         const auto& sl = sublayers[j];
         const auto& law = *layers[sl.layer].asphalt_rutting;
-        const double inv_k = 1.0 / materials::mepdg_asphalt_exponent(law);
-        const double log_ref = std::log(kRutReferenceStrain * 1e6);
         double N_eq = 0.0;
         for (std::size_t g = 0; g < G; ++g) {
-          const double passes_g = day_trucks * passes[per][g];
+          const double passes_g = group_passes[g];
           if (!(passes_g > 0.0)) continue;
-          const auto le = brackets.log_strain(sl.station, g);
-          N_eq += passes_g * weighted_sum(g, (le > -inf).select((inv_k * (le - log_ref)).exp(), 0.0));
+          N_eq += passes_g * terms[g].rut[j];
         }
         const double e1 = materials::mepdg_asphalt_plastic_strain_after(law, sl.kz, kRutReferenceStrain, T_sub[j], s.eps_p[j], N_eq);
         trial.eps_p[j] = e1;
@@ -593,15 +673,14 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         const auto& law = *layers[u.layer].unbound_rutting;
         double nsum = 0.0, e_top = 0.0, e_2 = 0.0;
         for (std::size_t g = 0; g < G; ++g) {
-          const double passes_g = day_trucks * passes[per][g];
+          const double passes_g = group_passes[g];
           if (!(passes_g > 0.0)) {
             cp.critical_microstrain[u.layer][g] = -inf;
             continue;
           }
-          const Eigen::ArrayXXd e = brackets.strain(u.station_top, g);
-          cp.critical_microstrain[u.layer][g] = largest(g, e);
-          e_top += passes_g * weighted_sum(g, e.max(0.0)) * 1e-6;
-          if (u.subgrade) e_2 += passes_g * weighted_sum(g, brackets.strain(u.station_second, g).max(0.0)) * 1e-6;
+          cp.critical_microstrain[u.layer][g] = terms[g].unbound_critical[j];
+          e_top += passes_g * terms[g].unbound_top[j] * 1e-6;
+          if (u.subgrade) e_2 += passes_g * terms[g].unbound_second[j] * 1e-6;
           nsum += passes_g * pass_weight[g];
         }
         if (!(nsum > 0.0)) continue;

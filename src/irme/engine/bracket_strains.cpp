@@ -55,6 +55,11 @@ BracketStrains::BracketStrains(std::vector<double> reference_loads_N, std::vecto
 }
 
 void BracketStrains::update(const std::vector<std::vector<double>>& solved, const GroupResponder& layout) {
+  prepare(solved, layout);
+  for (std::size_t g = 0; g < groups_; ++g) update_group(g);
+}
+
+void BracketStrains::prepare(const std::vector<std::vector<double>>& solved, const GroupResponder& layout) {
   const std::size_t R = refs_.size();
   if (solved.size() != R || layout.groups() != groups_) throw std::invalid_argument("BracketStrains::update: solves and layout do not match");
   for (const auto& v : solved)
@@ -68,7 +73,13 @@ void BracketStrains::update(const std::vector<std::vector<double>>& solved, cons
     log_.resize(groups_);
   }
   solved_ = &solved;
-  for (std::size_t g = 0; g < groups_; ++g) {
+  stations_ = S;
+}
+
+void BracketStrains::update_group(std::size_t g) {
+  const std::size_t R = refs_.size(), S = stations_;
+  const auto& solved = *solved_;
+  {
     const std::size_t M = width_[g];
     // The reference log strains, the stations side by side (0 where a strain is not positive:
     // those outputs are redone below).

@@ -34,6 +34,10 @@ class BracketStrains {
   // Interpolates every bracket from solved[r] = GroupResponder::solve's output at reference load
   // r; `layout` is one of those responders (they share stations, groups and wander positions).
   void update(const std::vector<std::vector<double>>& solved, const GroupResponder& layout);
+  // update() in two parts, for groups on separate threads: prepare() once, then update_group(g)
+  // for every group (each writes only its own group's arrays; any order, concurrently).
+  void prepare(const std::vector<std::vector<double>>& solved, const GroupResponder& layout);
+  void update_group(std::size_t group);
 
   // After update(): natural log of the strain (−inf where not positive), brackets × outputs (a
   // view, valid until the next update()).
@@ -58,6 +62,7 @@ class BracketStrains {
   std::vector<Block> blocks_;             // per station × group
   std::vector<Eigen::MatrixXd> L_;        // per group: reference log strains, R × (stations · width)
   std::vector<Eigen::ArrayXXd> log_;      // per group: brackets × (stations · width)
+  std::size_t stations_ = 0;
   const std::vector<std::vector<double>>* solved_ = nullptr;
 };
 

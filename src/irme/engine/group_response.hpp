@@ -45,7 +45,7 @@ struct StrainStation {
 
 inline constexpr double kFarFieldMin_m = 0.75;
 inline constexpr double kFarFieldWidth = 0.2;
-inline constexpr double kFarFieldTolerance = 1e-10;
+inline constexpr double kFarFieldTolerance = 1e-8;
 
 struct GroupGeometry {
   std::vector<std::array<double, 2>> tyres;  // (x, y) of every tyre centre, m

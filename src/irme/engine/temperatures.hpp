@@ -19,10 +19,20 @@ class HourlyTemperatures {
   virtual ~HourlyTemperatures() = default;
   // Number of hours covered from hour 0 (INT64_MAX for a source without an end).
   virtual std::int64_t hours() const = 0;
-  // Temperature (°C) at `depth_m` for hour `hour` (0 <= hour < hours()).
+  // Temperature (°C) at `depth_m` for hour `hour` (0 <= hour < hours(), has(hour)).
   virtual double at(std::int64_t hour, double depth_m) const = 0;
+  // Whether hour `hour` can be asked for (a source may keep only the hours its run reads).
+  virtual bool has(std::int64_t hour) const { return hour >= 0 && hour < hours(); }
   // Mean over hours first, first+1, ..., first+count-1.
   double mean(std::int64_t first, int count, double depth_m) const;
+
+  // The first year (hours 0 .. min(8760, hours()) − 1) at `depth_m`: its mean temperature and a
+  // temperature no warmer than its coldest hour (°C). This scans every hour (the coldest is then
+  // the coldest hour's); a source may answer from statistics it keeps instead.
+  struct YearSummary {
+    double mean_C = 0.0, coldest_C = 0.0;
+  };
+  virtual YearSummary first_year(double depth_m) const;
 };
 
 // A function of (hour, depth) with no end (constants, daily cycles).

@@ -215,9 +215,10 @@ std::string format_number(double value) {
     throw NumericalError("a non-finite result (" + std::string(std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf")) +
                          ") was about to be written; nothing written");
   }
+  // std::to_chars with a precision formats as printf's "%.10g" in the C locale, much faster.
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", value);
-  return buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, 10);
+  return std::string(buf, r.ptr);
 }
 
 std::string csv_line(const std::vector<std::string>& cells) {

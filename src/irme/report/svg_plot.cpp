@@ -1,5 +1,6 @@
 #include "irme/report/svg_plot.hpp"
 
+#include <charconv>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -32,10 +33,15 @@ std::string esc(const std::string& raw) {
   return out;
 }
 
+// printf's "%.2f" (std::to_chars formats as printf does, faster; snprintf for the rare value too
+// long for the buffer).
 std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
+  char buf[48];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 2);
+  if (r.ec == std::errc()) return std::string(buf, r.ptr);
+  std::vector<char> big(400);
+  std::snprintf(big.data(), big.size(), "%.2f", v);
+  return big.data();
 }
 
 // Tick label: compact, no trailing zeros.
