@@ -95,9 +95,13 @@ struct Limits {
   double rut_m = 0.0125;
 };
 
+inline constexpr double kMaxReferenceLoadRatio = 2.0;
+
 struct Numerics {
   bool exact = false;       // brute force: one solve per distinct tyre load × period
-  int reference_loads = 5;  // solves per period in the fast method (tyre loads, log-spaced)
+  // Solves per period in the fast method (tyre loads, log-spaced); 0 = "auto": the fewest, at
+  // least 3, whose neighbours are at most kMaxReferenceLoadRatio apart in load.
+  int reference_loads = 0;
   int kernel_order = 8;     // response::SolverOptions::kernel_order of the design's solves (8 or 12)
   // Cumulative ESAL at which a period's interface stiffnesses (slip tables) are taken: the middle
   // of the period (start + half the period's ESAL, known in advance: the midpoint rule) or its
@@ -206,6 +210,7 @@ struct DesignResult {
   std::vector<FailureAge> failures;
   std::vector<double> temperature_depths_m;  // depths of PeriodRecord::temperature_C (per layer)
   std::size_t solves = 0;           // layered-elastic solves done
+  std::size_t reference_loads = 0;  // solves per period (temperature class): the fast method's R, or every distinct load
   double seconds = 0.0;
 };
 

@@ -104,7 +104,7 @@ json summary(const DesignProject& p, const DesignResult& r) {
   in["cracking"] = {{"omega50", p.cracking.omega50}, {"b", p.cracking.b}};
   in["limits"] = {{"pwc_percent", p.limits.pwc_percent}, {"rut_mm", p.limits.rut_m * 1e3}};
   in["exact"] = p.numerics.exact;
-  in["reference_loads"] = p.numerics.reference_loads;
+  in["reference_loads"] = p.numerics.reference_loads == 0 ? json("auto") : json(p.numerics.reference_loads);
   in["layers"] = json::array();
   for (const auto& l : p.layers) {
     json L = {{"name", l.spec.name}, {"type", is_asphalt(l) ? "asphalt" : "unbound"}};
@@ -154,6 +154,7 @@ json summary(const DesignProject& p, const DesignResult& r) {
   }
   s["failure"] = f;
   s["solves"] = r.solves;
+  s["reference_loads"] = r.reference_loads;
   s["seconds"] = r.seconds;
   return s;
 }

@@ -134,7 +134,11 @@ Numerics parse_numerics(const json& v, const std::string& where) {
     if (!e->is_boolean()) throw InputError(child_pointer(where, "exact"), "expected true or false, got " + e->dump());
     n.exact = e->get<bool>();
   }
-  n.reference_loads = integer_field(v, "reference_loads", where, 5, 2, 12);
+  if (auto r = v.find("reference_loads"); r != v.end() && !(r->is_string() && r->get<std::string>() == "auto")) {
+    if (!r->is_number_integer())
+      throw InputError(child_pointer(where, "reference_loads"), "expected \"auto\" or an integer in [2, 12], got " + r->dump());
+    n.reference_loads = integer_field(v, "reference_loads", where, 0, 2, 12);
+  }
   n.kernel_order = integer_field(v, "kernel_order", where, 8, 8, 12);
   if (n.kernel_order != 8 && n.kernel_order != 12)
     throw InputError(child_pointer(where, "kernel_order"), fmt::format("expected 8 or 12, got {}", n.kernel_order));

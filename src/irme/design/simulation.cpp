@@ -10,6 +10,7 @@
 #include <fmt/core.h>
 
 #include "irme/core/error.hpp"
+#include "irme/core/fast_exp.hpp"
 #include "irme/core/task_team.hpp"
 #include "irme/design/design.hpp"
 #include "irme/engine/bracket_strains.hpp"
@@ -243,7 +244,11 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
       tyre_load[g].push_back(tyre_load_N(tr.groups[g], b.load_N));
       distinct.insert(tyre_load[g].back());
     }
-  const std::size_t K = static_cast<std::size_t>(p.numerics.reference_loads);
+  std::size_t K = static_cast<std::size_t>(p.numerics.reference_loads);
+  if (K == 0) {  // auto: neighbours at most kMaxReferenceLoadRatio apart, at least 3
+    const double span = std::log(*distinct.rbegin() / *distinct.begin());
+    K = std::clamp<std::size_t>(1 + static_cast<std::size_t>(std::ceil(span / std::log(kMaxReferenceLoadRatio) - 1e-12)), 3, 12);
+  }
   std::vector<double> refs;
   if (exact || distinct.size() <= K) {
     refs.assign(distinct.begin(), distinct.end());
@@ -254,6 +259,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     refs.back() = *distinct.rbegin();
   }
   const std::size_t R = refs.size();
+  result.reference_loads = R;
   engine::BracketStrains brackets(refs, tyre_load);
   // Per group: the brackets' shares, and per output column (wander × application) the wander weight.
   std::vector<Eigen::VectorXd> share(G), column_weight(G);
@@ -268,6 +274,11 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
       for (std::size_t ap = 0; ap < apps; ++ap) column_weight[g][static_cast<Eigen::Index>(w * apps + ap)] = wander[w].weight;
     pass_weight[g] = share[g].sum() * column_weight[g].sum();
   }
+  // e^X elementwise (core/fast_exp: several times faster than Eigen's exp here).
+  const auto exp_of = [](Eigen::ArrayXXd x) {
+    exp_in_place(x.data(), static_cast<std::size_t>(x.size()));
+    return x;
+  };
   // Σ_b share_b·Σ_c weight_c·X(b, c), and the largest X of the brackets with a positive share.
   const auto weighted_sum = [&](std::size_t g, const Eigen::ArrayXXd& X) {
     return share[g].dot(X.matrix() * column_weight[g]);
@@ -584,7 +595,16 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         }
       }
       try {
-        team.run(R, [&](std::size_t r) { responders[r]->solve(ref_structure[r], strains[r]); });
+        // Whole solves on the threads, as many as divide evenly among them; each of the others
+        // in parts (its wavenumber nodes alongside the whole solves, then its stations).
+        const std::size_t parts = team.size(), whole = R - R % parts, split = R - whole;
+        for (std::size_t r = whole; r < R; ++r) responders[r]->begin(ref_structure[r], strains[r]);
+        team.run(whole + split * parts, [&](std::size_t t) {
+          if (t < whole) responders[t]->solve(ref_structure[t], strains[t]);
+          else responders[whole + (t - whole) / parts]->nodes((t - whole) % parts, parts);
+        });
+        if (split > 0)
+          team.run(split * parts, [&](std::size_t t) { responders[whole + t / parts]->stations(t % parts, parts, strains[whole + t / parts]); });
       } catch (const InputError& e) {
         throw InputError(e.where(), where(std::string("the structure computed from the project: ") + e.message()));
       }
@@ -614,7 +634,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
           const auto& fat = layers[a].spec.asphalt.fatigue;
           const double log_ref = std::log(fat.strain_ref_microstrain), log_floor = std::log(set.strain_floor_microstrain);
           const Eigen::ArrayXXd le = brackets.log_strain(fatigue_station[fatigue_from[a]], g).max(log_floor);
-          t.fatigue[a] = weighted_sum(g, (-fat.beta * (le - log_ref)).exp());
+          t.fatigue[a] = weighted_sum(g, exp_of(-fat.beta * (le - log_ref)));
           t.fatigue_critical[a] = std::exp(largest(g, le));
         }
         // Asphalt rutting (MEPDG, strain hardening): ε_p^(1/k) is additive over loads, so the
@@ -624,7 +644,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
           const double inv_k = 1.0 / materials::mepdg_asphalt_exponent(*layers[sl.layer].asphalt_rutting);
           const double log_ref = std::log(kRutReferenceStrain * 1e6);
           const auto le = brackets.log_strain(sl.station, g);
-          t.rut[j] = weighted_sum(g, (le > -inf).select((inv_k * (le - log_ref)).exp(), 0.0));
+          t.rut[j] = weighted_sum(g, (le > -inf).select(exp_of(inv_k * (le - log_ref)), 0.0));
         }
         // Unbound rutting: the repetition-weighted resilient strains.
         for (std::size_t j = 0; j < unbound_ruts.size(); ++j) {

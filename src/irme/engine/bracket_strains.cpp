@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "irme/core/fast_exp.hpp"
+
 namespace irme::engine {
 
 namespace {
@@ -127,7 +129,8 @@ Eigen::ArrayXXd BracketStrains::strain(std::size_t station, std::size_t group) c
   const auto& solved = *solved_;
   const auto& exact = exact_[group];
   const auto& W = weights_[group];
-  Eigen::ArrayXXd out = log_strain(station, group).exp();
+  Eigen::ArrayXXd out = log_strain(station, group);
+  exp_in_place(out.data(), static_cast<std::size_t>(out.size()));
   for (std::size_t b = 0; b < exact.size(); ++b)
     if (exact[b] >= 0)
       out.row(static_cast<Eigen::Index>(b)) =

@@ -38,6 +38,7 @@ struct Plan {
   std::vector<std::vector<std::tuple<std::size_t, bool, bool>>> terms;  // (source, mirror x, mirror y)
   std::vector<std::size_t> group_offset;
   std::size_t size = 0;
+  std::vector<std::size_t> point_begin, far_begin;  // per station, and one past the last
 };
 
 // Chebyshev points of the first kind on [a, b] and the barycentric weights of x on them.
@@ -105,6 +106,8 @@ Plan make_plan(const std::vector<StrainStation>& stations, const std::vector<Gro
   const double a = contact_radius_m;
   const double r_far = std::max(kFarFieldMin_m, 5.0 * a);
   for (std::size_t s = 0; s < stations.size(); ++s) {
+    plan.point_begin.push_back(plan.points.size());
+    plan.far_begin.push_back(plan.far.size());
     const auto& st = stations[s];
     const bool vertical = st.component == StrainComponent::vertical_compression;
     std::map<std::pair<double, double>, std::size_t> point_of;
@@ -159,6 +162,8 @@ Plan make_plan(const std::vector<StrainStation>& stations, const std::vector<Gro
       i = j + 1;
     }
   }
+  plan.point_begin.push_back(plan.points.size());
+  plan.far_begin.push_back(plan.far.size());
   for (std::size_t i = 0; i < terms.size(); ++i) {
     std::vector<std::tuple<std::size_t, bool, bool>> t;
     for (const auto& [k, mx, my] : terms[i]) {
@@ -181,20 +186,59 @@ GroupResponder::GroupResponder(const response::Structure& layout, std::vector<St
   model_ = std::make_unique<response::ResponseModel>(make_model(layout, F, p, plan.points, kernel_order));
   n_points_ = plan.points.size();
   far_ = std::move(plan.far);
+  point_begin_ = std::move(plan.point_begin);
+  far_begin_ = std::move(plan.far_begin);
   group_offset_ = std::move(plan.group_offset);
   size_ = plan.size;
   terms_.resize(plan.terms.size());
   for (std::size_t i = 0; i < plan.terms.size(); ++i)
     for (const auto& [pt, mx, my] : plan.terms[i]) terms_[i].push_back({pt, mx, my});
+  // The work of each station in stations(): its points' integrals, and its outputs' sums (with a
+  // 3×3 eigenvalue problem, weighed as 50 products, for the largest principal strain).
+  work_before_.assign(1, 0.0);
+  for (std::size_t st = 0; st < stations_.size(); ++st) {
+    double w = 0.0;
+    for (std::size_t p = point_begin_[st]; p < point_begin_[st + 1]; ++p) w += double(model_->evaluation_work(p));
+    const bool principal = stations_[st].component == StrainComponent::max_principal;
+    const std::size_t last = st + 1 < stations_.size() ? group_offset_[(st + 1) * groups_.size()] : size_;
+    for (std::size_t i = group_offset_[st * groups_.size()]; i < last; ++i)
+      w += double(terms_[i].size()) * (principal ? 6.0 : 1.0) + (principal ? 50.0 : 0.0);
+    work_before_.push_back(work_before_.back() + w);
+  }
 }
 
 void GroupResponder::solve(const response::Structure& s, std::vector<double>& out) const {
-  model_->solve(s, responses_);
+  begin(s, out);
+  nodes(0, 1);
+  stations(0, 1, out);
+}
+
+void GroupResponder::begin(const response::Structure& s, std::vector<double>& out) const {
+  model_->begin(s, responses_);
+  tensors_.resize(n_points_ + far_.size());
+  out.resize(size_);
+}
+
+void GroupResponder::nodes(std::size_t part, std::size_t parts) const { model_->nodes(part, parts); }
+
+void GroupResponder::stations(std::size_t part, std::size_t parts, std::vector<double>& out) const {
+  // Stations [s0, s1): cut at the station boundary nearest to part/parts of the work.
+  const std::size_t S = stations_.size();
+  const auto cut = [&](std::size_t k) {
+    if (k == 0) return std::size_t(0);
+    if (k >= parts) return S;
+    const double target = work_before_[S] * double(k) / double(parts);
+    std::size_t st = 0;
+    while (st < S && std::fabs(work_before_[st + 1] - target) < std::fabs(work_before_[st] - target)) ++st;
+    return st;
+  };
+  const std::size_t s0 = cut(part), s1 = cut(part + 1);
+  if (s1 <= s0) return;
+  model_->evaluate(point_begin_[s0], point_begin_[s1], responses_);
   // The strains of every source: the engine's points, then the far field from the points on the
   // axis (ε_rr = ε_xx, ε_θθ = ε_yy, ε_rz = ε_xz there), turned to the position's angle.
-  tensors_.resize(n_points_ + far_.size());
-  for (std::size_t i = 0; i < n_points_; ++i) tensors_[i] = responses_[i].strain;
-  for (std::size_t k = 0; k < far_.size(); ++k) {
+  for (std::size_t i = point_begin_[s0]; i < point_begin_[s1]; ++i) tensors_[i] = responses_[i].strain;
+  for (std::size_t k = far_begin_[s0]; k < far_begin_[s1]; ++k) {
     const FarPoint& f = far_[k];
     double rr = 0.0, tt = 0.0, zz = 0.0, rz = 0.0;
     for (const auto& [pt, w] : f.nodes) {
@@ -214,8 +258,7 @@ void GroupResponder::solve(const response::Structure& s, std::vector<double>& ou
     t.yz = rz * f.s;
   }
   const auto& r = tensors_;
-  out.resize(size_);
-  for (std::size_t st = 0; st < stations_.size(); ++st) {
+  for (std::size_t st = s0; st < s1; ++st) {
     const bool principal = stations_[st].component == StrainComponent::max_principal;
     for (std::size_t g = 0; g < groups_.size(); ++g) {
       const std::size_t n = offsets_.size() * groups_[g].application_x_m.size();

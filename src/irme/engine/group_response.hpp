@@ -64,6 +64,13 @@ class GroupResponder {
   // Solves `s` and fills out[index(station, group, wander, application)] in microstrain. Not
   // thread-safe for concurrent calls on one object (scratch buffers); use one object per thread.
   void solve(const response::Structure& s, std::vector<double>& out) const;
+  // solve() in stages for threads, the same results to the last bit (response::ResponseModel's
+  // stages): begin(s, out); nodes(part, parts) for every part; then, once all are done,
+  // stations(part, parts, out) for every part (contiguous station ranges of about equal work).
+  // The parts of one stage may run concurrently; `s` must outlive the stages.
+  void begin(const response::Structure& s, std::vector<double>& out) const;
+  void nodes(std::size_t part, std::size_t parts) const;
+  void stations(std::size_t part, std::size_t parts, std::vector<double>& out) const;
 
   std::size_t index(std::size_t station, std::size_t group, std::size_t wander, std::size_t application) const {
     return group_offset_[station * groups_.size() + group] + wander * groups_[group].application_x_m.size() + application;
@@ -101,6 +108,8 @@ class GroupResponder {
   std::unique_ptr<response::ResponseModel> model_;
   std::size_t n_points_ = 0;
   std::vector<FarPoint> far_;
+  std::vector<std::size_t> point_begin_, far_begin_;  // per station (and one past): its engine and far points
+  std::vector<double> work_before_;                     // per station (and one past): the stations() work before it
   mutable std::vector<response::PointResponse> responses_;  // scratch of solve() (one object per thread)
   mutable std::vector<response::SymmetricTensor> tensors_;   // scratch: the sources' strains
 };

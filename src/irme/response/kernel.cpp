@@ -1,7 +1,7 @@
 // Layered-elastic kernel at one wavenumber: stable bottom-up reflection recursion.
 // See irme/response/detail/kernel.hpp for the formulation.
 #include "irme/response/detail/kernel.hpp"
-#include "irme/response/detail/lanes.hpp"
+#include "irme/core/lanes.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -13,7 +13,7 @@ namespace irme::response::detail {
 namespace {
 
 // The kernel is written once for a lane type V: double (one wavenumber) or v8d (eight
-// wavenumbers, detail/lanes.hpp). Every lane performs the scalar code's operations in the scalar
+// wavenumbers, core/lanes.hpp). Every lane performs the scalar code's operations in the scalar
 // code's order (branches become per-lane selects that pick the value the branch would have
 // computed; no fused multiply-adds), so a wavenumber's amplitudes are the same to the last bit
 // whichever way and on whichever CPU it is solved.

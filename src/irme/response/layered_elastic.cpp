@@ -17,7 +17,7 @@
 #include "irme/response/detail/grid.hpp"
 #include "irme/response/detail/half_space.hpp"
 #include "irme/response/detail/kernel.hpp"
-#include "irme/response/detail/lanes.hpp"
+#include "irme/core/lanes.hpp"
 #include "irme/response/detail/surface.hpp"
 
 namespace irme::response {
@@ -25,8 +25,6 @@ namespace irme::response {
 using detail::KernelLayer;
 using detail::KernelValues;
 using detail::LayerAmplitudes;
-using detail::v4d;
-using detail::v8d;
 
 namespace {
 
@@ -55,7 +53,7 @@ inline double dot(const double* a, const double* b, std::size_t n) {
 // Σ v_S·w0, Σ v_T·w1, Σ v_Σ·w0, Σ v_D·w2 (vertical points: the first and third), each summed as
 // dot() sums (accumulator k takes the nodes i ≡ k mod 4, then (s0 + s1) + (s2 + s3)), so each
 // pair's results are dot()'s to the last bit whatever the other pair is. In the lanes of an
-// eight-double vector (detail/lanes.hpp): lanes 0–3 are A's accumulators, lanes 4–7 B's; a lone
+// eight-double vector (core/lanes.hpp): lanes 0–3 are A's accumulators, lanes 4–7 B's; a lone
 // pair is computed as both A and B. n is a multiple of 4 (kKernelOrder or kCoarseKernelOrder
 // nodes per panel).
 [[gnu::always_inline]] inline v8d two(const double* a, const double* b) {
@@ -260,8 +258,15 @@ struct ResponseModel::Impl {
   SolverOptions options;
   double grid_heq = 0.0;  // equivalent depth the grid was laid out for
 
+  std::vector<std::size_t> pair_begin;  // per point (and one past the last): its first pair
+
   void build(const Structure& s, const SolverOptions& o);
   void run(const Structure& s, std::vector<PointResponse>& out);
+  // run() in stages (ResponseModel::begin/nodes/points).
+  void begin(const Structure& s, std::vector<PointResponse>& out);
+  void nodes(std::size_t part, std::size_t parts);
+  void evaluate(std::size_t first_point, std::size_t last_point, std::vector<PointResponse>& out);
+  const Structure* structure = nullptr;  // of the solve in stages
 };
 
 void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
@@ -402,6 +407,8 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
       }
     }
   }
+  pair_begin.assign(points.size() + 1, pairs.size());
+  for (std::size_t k = pairs.size(); k-- > 0;) pair_begin[pairs[k].point] = k;
   // The panels of each station, from its own depth and cut-off.
   int e_min = 0, e_end = 0;  // geometric panels G_e for e_min <= e < e_end
   std::vector<int> first_exponents;
@@ -513,6 +520,12 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
 }
 
 void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& out) {
+  begin(s, out);
+  nodes(0, 1);
+  evaluate(0, points.size(), out);
+}
+
+void ResponseModel::Impl::begin(const Structure& s, std::vector<PointResponse>& out) {
   s.validate();
   if (s.layers.size() != n_layers) {
     throw InputError("/layers", fmt::format("ResponseModel was built for {} layers, got {}", n_layers,
@@ -529,6 +542,7 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
   // layers than at construction (H_eq > 1.25·grid_heq, asphalt moduli about × 3) would make the
   // first panel too wide: lay the grid out again for the new structure (what solve() does).
   if (equivalent_depth(s) > 1.25 * grid_heq) build(s, options);
+  structure = &s;
   const auto G_of = [](const Layer& L) { return L.modulus_Pa / (2.0 * (1.0 + L.poisson)); };
   const double Gref = G_of(s.layers[0]);
   klayers.resize(n_layers);
@@ -545,15 +559,27 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
                          ? L.interface_below.spring_stiffness_Pa_per_m / (2.0 * Gref)
                          : 0.0;
   }
+  all_amps.resize(km.size() * n_layers);
+  out.resize(points.size());
+  acc.resize(2 * points.size());
+  integrals.resize(pairs.size());
+}
+
+void ResponseModel::Impl::nodes(std::size_t part, std::size_t parts) {
+  const Structure& s = *structure;
   // Homogeneous half-space of the top layer at the surface (subtracted for surface stations).
   const double nu0 = s.layers[0].poisson, q0 = 1.0 - 2.0 * nu0;
   const KernelValues hs{2.0 * (1.0 - nu0), -q0, -1.0, 0.0, -(1.0 + 2.0 * nu0), -q0};
   const std::size_t N = km.size(), ns = stations.size();
-
-  // The kernel's amplitudes at every node, then each station's values over its own node ranges
+  // This part's nodes [lo, hi), cut at multiples of 8 (the kernel's lane blocks: its one-node
+  // tail, which uses the scratch `work`, is in the last part only).
+  const auto cut = [&](std::size_t k) { return k == parts ? N : std::min(N, (N * k / parts) / 8 * 8); };
+  const std::size_t lo = cut(part), hi = cut(part + 1);
+  if (hi <= lo) return;
+  // The kernel's amplitudes at the nodes, then each station's values over its own node ranges
   // (station-major: no per-node test of which stations need the node).
-  all_amps.resize(N * n_layers);
-  detail::solve_kernels(km.data(), N, klayers, exp_mh.data(), all_amps.data(), work);
+  const std::size_t nf = thickness.size();
+  detail::solve_kernels(km.data() + lo, hi - lo, klayers, exp_mh.data() + lo * nf, all_amps.data() + lo * n_layers, work);
   for (std::size_t sid = 0; sid < ns; ++sid) {
     const Station& st = stations[sid];
     if (!st.integrates) continue;
@@ -565,18 +591,25 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
     const StationNodes sn{&kl, all_amps.data(), n_layers, st.layer, finite, st.residual, st.surface, nu0, hs,
                           km.data(), es.data() + sid * N, et.data() + sid * N, st.sigma_len, st.t_len, N,
                           store_uv, store_tg, values.data() + sid * 6 * N};
-    station_values(sn, st.f_node, st.f_nodes);
-    station_values(sn, st.g_node, st.g_nodes);
+    for (const auto& [first, count] : {std::pair{st.f_node, st.f_nodes}, std::pair{st.g_node, st.g_nodes}}) {
+      const std::size_t a = std::max(first, lo), b = std::min(first + count, hi);
+      if (a < b) station_values(sn, a, b - a);
+    }
   }
+}
 
-  out.resize(points.size());
-  acc.resize(2 * points.size());
-  for (auto& a : acc) a.fill(0.0);
+void ResponseModel::Impl::evaluate(std::size_t first_point, std::size_t last_point, std::vector<PointResponse>& out) {
+  const Structure& s = *structure;
+  const auto G_of = [](const Layer& L) { return L.modulus_Pa / (2.0 * (1.0 + L.poisson)); };
+  const double Gref = G_of(s.layers[0]);
+  const double nu0 = s.layers[0].poisson, q0 = 1.0 - 2.0 * nu0;
+  const std::size_t N = km.size();
+  const std::size_t k0 = pair_begin[first_point], k1 = pair_begin[last_point];
+  for (std::size_t p = 2 * first_point; p < 2 * last_point; ++p) acc[p].fill(0.0);
   const bool displacements = options.displacements;
   // The stress integrals of every pair (first panel f and geometric panels g summed apart, then
   // added), two consecutive pairs of one station at once.
-  integrals.resize(pairs.size());
-  for (std::size_t k = 0; k < pairs.size();) {
+  for (std::size_t k = k0; k < k1;) {
     const Pair& pr = pairs[k];
     const Station& pst = stations[pr.station];
     auto& I = integrals[k];
@@ -590,7 +623,7 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
     const std::size_t o[2] = {pst.f_node, pst.g_node}, len[2] = {pst.f_nodes, pst.g_nodes};
     const detail::RadialWeights& WA = radial[pr.radial];
     // The next pair goes along when it is of the same station and kind; a lone pair is its own B.
-    const bool both = k + 1 < pairs.size() && pairs[k + 1].station == pr.station && points[pairs[k + 1].point].vertical_only == vertical;
+    const bool both = k + 1 < k1 && pairs[k + 1].station == pr.station && points[pairs[k + 1].point].vertical_only == vertical;
     const detail::RadialWeights& WB = both ? radial[pairs[k + 1].radial] : WA;
     double fA[4] = {}, gA[4] = {}, fB[4] = {}, gB[4] = {};
     double* resA[2] = {fA, gA};
@@ -612,7 +645,7 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
     if (both) integrals[k + 1] = sums(fB, gB);
     k += both ? 2 : 1;
   }
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
+  for (std::size_t k = k0; k < k1; ++k) {
     const Pair& pr = pairs[k];
     const detail::RadialWeights& W = radial[pr.radial];
     const Station& pst = stations[pr.station];
@@ -668,7 +701,7 @@ void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& ou
     a[7] += srz * pr.c;
     a[8] += srz * pr.s;
   }
-  for (std::size_t p = 0; p < points.size(); ++p) {
+  for (std::size_t p = first_point; p < last_point; ++p) {
     std::array<double, 9> a = acc[2 * p];
     if (const double lam = point_lambda[p]; lam > 0.0) {
       for (int k = 0; k < 9; ++k) a[k] = (1.0 - lam) * a[k] + lam * acc[2 * p + 1][k];
@@ -718,6 +751,20 @@ std::vector<PointResponse> ResponseModel::solve(const Structure& structure) cons
 }
 void ResponseModel::solve(const Structure& structure, std::vector<PointResponse>& out) const {
   impl_->run(structure, out);
+}
+void ResponseModel::begin(const Structure& structure, std::vector<PointResponse>& out) const { impl_->begin(structure, out); }
+void ResponseModel::nodes(std::size_t part, std::size_t parts) const { impl_->nodes(part, parts); }
+std::size_t ResponseModel::evaluation_work(std::size_t point) const {
+  const Impl& m = *impl_;
+  std::size_t w = 0;
+  for (std::size_t k = m.pair_begin[point]; k < m.pair_begin[point + 1]; ++k) {
+    const auto& st = m.stations[m.pairs[k].station];
+    if (st.integrates) w += (st.f_nodes + st.g_nodes) * (m.points[point].vertical_only ? 2 : 4);
+  }
+  return w;
+}
+void ResponseModel::evaluate(std::size_t first_point, std::size_t last_point, std::vector<PointResponse>& out) const {
+  impl_->evaluate(first_point, last_point, out);
 }
 const std::vector<CircularLoad>& ResponseModel::loads() const { return impl_->loads; }
 const std::vector<EvaluationPoint>& ResponseModel::points() const { return impl_->points; }

@@ -166,6 +166,18 @@ class ResponseModel {
   // The same into `out` (resized to the points; its storage is reused between calls).
   void solve(const Structure& structure, std::vector<PointResponse>& out) const;
 
+  // solve() in stages, so that one solve can run on several threads, with the same results to
+  // the last bit: begin(structure, out) (checks, resizes `out`; `structure` must outlive the
+  // stages); then nodes(part, parts) for every part = 0 … parts − 1 (the wavenumber nodes in
+  // parts: any order, concurrently); then, once every part is done, evaluate(first, last, out)
+  // over point ranges [first, last) that cover the points (any order, concurrently).
+  void begin(const Structure& structure, std::vector<PointResponse>& out) const;
+  void nodes(std::size_t part, std::size_t parts) const;
+  void evaluate(std::size_t first_point, std::size_t last_point, std::vector<PointResponse>& out) const;
+  // The work of evaluate() for one point (products of its wavenumber integrals), for splitting
+  // point ranges evenly.
+  std::size_t evaluation_work(std::size_t point) const;
+
   const std::vector<CircularLoad>& loads() const;
   const std::vector<EvaluationPoint>& points() const;
 
