@@ -1,4 +1,4 @@
-// irme/core/lanes.hpp — the vector lanes of the hot loops (the response engine, core/fast_exp).
+// irme/core/lanes.hpp — the vector lanes of the hot loops (the response engine, core/fast_math).
 //
 // v4d and v8d are four and eight doubles in the lanes of a GCC/Clang vector (v8l: eight 64-bit
 // integers). Functions marked IRME_LANE_CLONES are compiled three times on x86-64 (AVX-512, AVX2

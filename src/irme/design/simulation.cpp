@@ -10,7 +10,7 @@
 #include <fmt/core.h>
 
 #include "irme/core/error.hpp"
-#include "irme/core/fast_exp.hpp"
+#include "irme/core/fast_math.hpp"
 #include "irme/core/task_team.hpp"
 #include "irme/design/design.hpp"
 #include "irme/engine/bracket_strains.hpp"
@@ -274,16 +274,25 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
       for (std::size_t ap = 0; ap < apps; ++ap) column_weight[g][static_cast<Eigen::Index>(w * apps + ap)] = wander[w].weight;
     pass_weight[g] = share[g].sum() * column_weight[g].sum();
   }
-  // e^X elementwise (core/fast_exp: several times faster than Eigen's exp here).
-  const auto exp_of = [](Eigen::ArrayXXd x) {
+  // x = e^x elementwise (core/fast_math: several times faster than Eigen's exp here).
+  const auto exp_of = [](Eigen::ArrayXXd& x) -> const Eigen::ArrayXXd& {
     exp_in_place(x.data(), static_cast<std::size_t>(x.size()));
     return x;
   };
   // Σ_b share_b·Σ_c weight_c·X(b, c), and the largest X of the brackets with a positive share.
-  const auto weighted_sum = [&](std::size_t g, const Eigen::ArrayXXd& X) {
-    return share[g].dot(X.matrix() * column_weight[g]);
+  // (X any array expression of brackets × outputs: evaluated coefficient by coefficient.)
+  const auto weighted_sum = [&](std::size_t g, const auto& X) {
+    const Eigen::VectorXd& sh = share[g];
+    const Eigen::VectorXd& w = column_weight[g];
+    double total = 0.0;
+    for (Eigen::Index c = 0; c < X.cols(); ++c) {
+      double s = 0.0;
+      for (Eigen::Index b = 0; b < X.rows(); ++b) s += sh[b] * X(b, c);
+      total += w[c] * s;
+    }
+    return total;
   };
-  const auto largest = [&](std::size_t g, const Eigen::ArrayXXd& X) {
+  const auto largest = [&](std::size_t g, const auto& X) {
     double m = -std::numeric_limits<double>::infinity();
     for (Eigen::Index b = 0; b < X.rows(); ++b)
       if (share[g][b] > 0.0) m = std::max(m, X.row(b).maxCoeff());
@@ -401,6 +410,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     std::vector<double> fatigue, fatigue_critical;                 // per asphalt layer
     std::vector<double> rut;                                       // per sublayer
     std::vector<double> unbound_critical, unbound_top, unbound_second;  // per unbound rutting model
+    Eigen::ArrayXXd scratch;                                       // brackets × outputs
   };
   std::vector<GroupTerms> terms(G);
   for (auto& t : terms) {
@@ -629,12 +639,14 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         brackets.update_group(g);
         if (!(group_passes[g] > 0.0)) return;
         auto& t = terms[g];
+        Eigen::ArrayXXd& x = t.scratch;  // reused: no allocation once sized
         // Fatigue (time hardening): the loads as equivalent loads at the reference strain (MNp ∝ ε^β).
         for (std::size_t a = 0; a < A; ++a) {
           const auto& fat = layers[a].spec.asphalt.fatigue;
           const double log_ref = std::log(fat.strain_ref_microstrain), log_floor = std::log(set.strain_floor_microstrain);
-          const Eigen::ArrayXXd le = brackets.log_strain(fatigue_station[fatigue_from[a]], g).max(log_floor);
-          t.fatigue[a] = weighted_sum(g, exp_of(-fat.beta * (le - log_ref)));
+          const auto le = brackets.log_strain(fatigue_station[fatigue_from[a]], g).max(log_floor);
+          x = -fat.beta * (le - log_ref);
+          t.fatigue[a] = weighted_sum(g, exp_of(x));
           t.fatigue_critical[a] = std::exp(largest(g, le));
         }
         // Asphalt rutting (MEPDG, strain hardening): ε_p^(1/k) is additive over loads, so the
@@ -644,15 +656,19 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
           const double inv_k = 1.0 / materials::mepdg_asphalt_exponent(*layers[sl.layer].asphalt_rutting);
           const double log_ref = std::log(kRutReferenceStrain * 1e6);
           const auto le = brackets.log_strain(sl.station, g);
-          t.rut[j] = weighted_sum(g, (le > -inf).select(exp_of(inv_k * (le - log_ref)), 0.0));
+          x = inv_k * (le - log_ref);
+          t.rut[j] = weighted_sum(g, (le > -inf).select(exp_of(x), 0.0));
         }
         // Unbound rutting: the repetition-weighted resilient strains.
         for (std::size_t j = 0; j < unbound_ruts.size(); ++j) {
           const auto& u = unbound_ruts[j];
-          const Eigen::ArrayXXd e = brackets.strain(u.station_top, g);
-          t.unbound_critical[j] = largest(g, e);
-          t.unbound_top[j] = weighted_sum(g, e.max(0.0));
-          if (u.subgrade) t.unbound_second[j] = weighted_sum(g, brackets.strain(u.station_second, g).max(0.0));
+          brackets.strain(u.station_top, g, x);
+          t.unbound_critical[j] = largest(g, x);
+          t.unbound_top[j] = weighted_sum(g, x.max(0.0));
+          if (u.subgrade) {
+            brackets.strain(u.station_second, g, x);
+            t.unbound_second[j] = weighted_sum(g, x.max(0.0));
+          }
         }
       });
 

@@ -6,7 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "irme/core/fast_exp.hpp"
+#include "irme/core/fast_math.hpp"
 
 namespace irme::engine {
 
@@ -84,7 +84,7 @@ void BracketStrains::update_group(std::size_t g) {
   {
     const std::size_t M = width_[g];
     // The reference log strains, the stations side by side (0 where a strain is not positive:
-    // those outputs are redone below).
+    // those outputs are redone below); the logs at once (core/fast_math).
     Eigen::MatrixXd& L = L_[g];
     L.resize(static_cast<Eigen::Index>(R), static_cast<Eigen::Index>(S * M));
     for (std::size_t s = 0; s < S; ++s) {
@@ -95,11 +95,12 @@ void BracketStrains::update_group(std::size_t g) {
         for (std::size_t r = 0; r < R; ++r) {
           const double e = solved[r][blk.offset + c];
           positive = positive && e > 0.0;
-          L(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(s * M + c)) = e > 0.0 ? std::log(e) : 0.0;
+          L(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(s * M + c)) = e > 0.0 ? e : 1.0;
         }
         if (!positive) blk.linear.push_back(c);
       }
     }
+    log_in_place(L.data(), static_cast<std::size_t>(L.size()));
     // A bracket at a reference load has a unit row of weights: its row is that reference's, exactly.
     Eigen::ArrayXXd& out = log_[g];
     out = (weights_[g] * L).array();
@@ -124,12 +125,18 @@ void BracketStrains::update_group(std::size_t g) {
 }
 
 Eigen::ArrayXXd BracketStrains::strain(std::size_t station, std::size_t group) const {
+  Eigen::ArrayXXd out;
+  strain(station, group, out);
+  return out;
+}
+
+void BracketStrains::strain(std::size_t station, std::size_t group, Eigen::ArrayXXd& out) const {
   const Block& blk = blocks_[station * groups_ + group];
   const std::size_t M = width_[group];
   const auto& solved = *solved_;
   const auto& exact = exact_[group];
   const auto& W = weights_[group];
-  Eigen::ArrayXXd out = log_strain(station, group);
+  out = log_strain(station, group);
   exp_in_place(out.data(), static_cast<std::size_t>(out.size()));
   for (std::size_t b = 0; b < exact.size(); ++b)
     if (exact[b] >= 0)
@@ -142,7 +149,6 @@ Eigen::ArrayXXd BracketStrains::strain(std::size_t station, std::size_t group) c
       for (std::size_t r = 0; r < refs_.size(); ++r) e += W(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(r)) * solved[r][blk.offset + c];
       out(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(c)) = e;
     }
-  return out;
 }
 
 }  // namespace irme::engine

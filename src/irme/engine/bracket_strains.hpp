@@ -44,8 +44,10 @@ class BracketStrains {
   auto log_strain(std::size_t station, std::size_t group) const {
     return log_[group].middleCols(static_cast<Eigen::Index>(station * width_[group]), static_cast<Eigen::Index>(width_[group]));
   }
-  // After update(): the strain itself (microstrain, any sign), brackets × outputs.
+  // After update(): the strain itself (microstrain, any sign), brackets × outputs (into `out`,
+  // whose storage is reused).
   Eigen::ArrayXXd strain(std::size_t station, std::size_t group) const;
+  void strain(std::size_t station, std::size_t group, Eigen::ArrayXXd& out) const;
 
   std::size_t references() const { return refs_.size(); }
 

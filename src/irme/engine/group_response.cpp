@@ -6,20 +6,11 @@
 #include <numbers>
 #include <tuple>
 
-#include <Eigen/Eigenvalues>
+#include "irme/engine/largest_eigenvalue.hpp"
 
 namespace irme::engine {
 
 namespace {
-
-// Largest eigenvalue of a symmetric 3×3 tensor (Eigen's closed-form solver).
-double largest_eigenvalue(const response::SymmetricTensor& t) {
-  Eigen::Matrix3d M;
-  M << t.xx, t.xy, t.xz, t.xy, t.yy, t.yz, t.xz, t.yz, t.zz;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-  es.computeDirect(M, Eigen::EigenvaluesOnly);
-  return es.eigenvalues()[2];
-}
 
 response::ResponseModel make_model(const response::Structure& layout, double F, double p,
                                    const std::vector<response::EvaluationPoint>& pts, int kernel_order) {
@@ -190,9 +181,16 @@ GroupResponder::GroupResponder(const response::Structure& layout, std::vector<St
   far_begin_ = std::move(plan.far_begin);
   group_offset_ = std::move(plan.group_offset);
   size_ = plan.size;
-  terms_.resize(plan.terms.size());
-  for (std::size_t i = 0; i < plan.terms.size(); ++i)
-    for (const auto& [pt, mx, my] : plan.terms[i]) terms_[i].push_back({pt, mx, my});
+  term_begin_.push_back(0);
+  for (std::size_t i = 0; i < plan.terms.size(); ++i) {
+    for (const auto& [pt, mx, my] : plan.terms[i]) terms_.push_back({static_cast<std::uint32_t>(pt), mx, my});
+    term_begin_.push_back(terms_.size());
+  }
+  far_node_begin_.push_back(0);
+  for (const FarPoint& f : far_) {
+    for (const auto& [pt, w] : f.nodes) far_nodes_.push_back({static_cast<std::uint32_t>(pt), w});
+    far_node_begin_.push_back(far_nodes_.size());
+  }
   // The work of each station in stations(): its points' integrals, and its outputs' sums (with a
   // 3×3 eigenvalue problem, weighed as 50 products, for the largest principal strain).
   work_before_.assign(1, 0.0);
@@ -202,7 +200,7 @@ GroupResponder::GroupResponder(const response::Structure& layout, std::vector<St
     const bool principal = stations_[st].component == StrainComponent::max_principal;
     const std::size_t last = st + 1 < stations_.size() ? group_offset_[(st + 1) * groups_.size()] : size_;
     for (std::size_t i = group_offset_[st * groups_.size()]; i < last; ++i)
-      w += double(terms_[i].size()) * (principal ? 6.0 : 1.0) + (principal ? 50.0 : 0.0);
+      w += double(term_begin_[i + 1] - term_begin_[i]) * (principal ? 6.0 : 1.0) + (principal ? 50.0 : 0.0);
     work_before_.push_back(work_before_.back() + w);
   }
 }
@@ -216,6 +214,7 @@ void GroupResponder::solve(const response::Structure& s, std::vector<double>& ou
 void GroupResponder::begin(const response::Structure& s, std::vector<double>& out) const {
   model_->begin(s, responses_);
   tensors_.resize(n_points_ + far_.size());
+  for (auto& v : superposed_) v.resize(size_);
   out.resize(size_);
 }
 
@@ -241,13 +240,18 @@ void GroupResponder::stations(std::size_t part, std::size_t parts, std::vector<d
   for (std::size_t k = far_begin_[s0]; k < far_begin_[s1]; ++k) {
     const FarPoint& f = far_[k];
     double rr = 0.0, tt = 0.0, zz = 0.0, rz = 0.0;
-    for (const auto& [pt, w] : f.nodes) {
-      const auto& e = responses_[pt].strain;
-      zz += w * e.zz;
-      if (f.vertical) continue;
-      rr += w * e.xx;
-      tt += w * e.yy;
-      rz += w * e.xz;
+    const auto* nodes = far_nodes_.data();
+    if (f.vertical) {
+      for (std::size_t q = far_node_begin_[k]; q < far_node_begin_[k + 1]; ++q) zz += nodes[q].second * responses_[nodes[q].first].strain.zz;
+    } else {
+      for (std::size_t q = far_node_begin_[k]; q < far_node_begin_[k + 1]; ++q) {
+        const double w = nodes[q].second;
+        const auto& e = responses_[nodes[q].first].strain;
+        zz += w * e.zz;
+        rr += w * e.xx;
+        tt += w * e.yy;
+        rz += w * e.xz;
+      }
     }
     auto& t = tensors_[n_points_ + k];
     t.zz = zz;
@@ -266,26 +270,36 @@ void GroupResponder::stations(std::size_t part, std::size_t parts, std::vector<d
       if (!principal) {  // the vertical compressive strain needs ε_zz only
         for (std::size_t i = first; i < first + n; ++i) {
           double zz = 0.0;
-          for (const Term& t : terms_[i]) zz += r[t.point].zz;
+          for (std::size_t q = term_begin_[i]; q < term_begin_[i + 1]; ++q) zz += r[terms_[q].point].zz;
           out[i] = 1e6 * -zz;
         }
         continue;
       }
+      // The superposed tensors (their largest eigenvalues below, the station's at once).
       for (std::size_t i = first; i < first + n; ++i) {
-        response::SymmetricTensor e;
-        for (const Term& t : terms_[i]) {
+        double a[6] = {};
+        for (std::size_t q = term_begin_[i]; q < term_begin_[i + 1]; ++q) {
+          const Term& t = terms_[q];
           const auto& x = r[t.point];
           // Reflections: x → −x flips xy and xz, y → −y flips xy and yz.
           const double sx = t.mirror_x ? -1.0 : 1.0, sy = t.mirror_y ? -1.0 : 1.0;
-          e.xx += x.xx;
-          e.yy += x.yy;
-          e.zz += x.zz;
-          e.xy += sx * sy * x.xy;
-          e.xz += sx * x.xz;
-          e.yz += sy * x.yz;
+          a[0] += x.xx;
+          a[1] += x.yy;
+          a[2] += x.zz;
+          a[3] += sx * sy * x.xy;
+          a[4] += sx * x.xz;
+          a[5] += sy * x.yz;
         }
-        out[i] = 1e6 * largest_eigenvalue(e);
+        for (int c = 0; c < 6; ++c) superposed_[c][i] = a[c];
       }
+    }
+    if (principal) {
+      const std::size_t first = group_offset_[st * groups_.size()];
+      const std::size_t last = st + 1 < stations_.size() ? group_offset_[(st + 1) * groups_.size()] : size_;
+      const auto& e = superposed_;
+      largest_eigenvalues(e[0].data() + first, e[1].data() + first, e[2].data() + first, e[3].data() + first,
+                          e[4].data() + first, e[5].data() + first, out.data() + first, last - first);
+      for (std::size_t i = first; i < last; ++i) out[i] *= 1e6;
     }
   }
 }

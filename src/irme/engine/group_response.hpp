@@ -27,6 +27,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -95,7 +96,7 @@ class GroupResponder {
 
  private:
   struct Term {
-    std::size_t point;
+    std::uint32_t point;  // source: engine point, or n_points_ + far point
     bool mirror_x, mirror_y;
   };
   std::vector<StrainStation> stations_;
@@ -104,14 +105,18 @@ class GroupResponder {
   double tyre_load_N_ = 0.0;
   std::vector<std::size_t> group_offset_;
   std::size_t size_ = 0;
-  std::vector<std::vector<Term>> terms_;  // per output value: the tyres' sources (engine points, then far points)
+  std::vector<Term> terms_;               // every output's tyres' sources, output by output
+  std::vector<std::size_t> term_begin_;   // per output (and one past the last): its first term
   std::unique_ptr<response::ResponseModel> model_;
   std::size_t n_points_ = 0;
   std::vector<FarPoint> far_;
+  std::vector<std::pair<std::uint32_t, double>> far_nodes_;  // every far point's (axis point, weight), point by point
+  std::vector<std::size_t> far_node_begin_;                  // per far point (and one past the last)
   std::vector<std::size_t> point_begin_, far_begin_;  // per station (and one past): its engine and far points
   std::vector<double> work_before_;                     // per station (and one past): the stations() work before it
   mutable std::vector<response::PointResponse> responses_;  // scratch of solve() (one object per thread)
   mutable std::vector<response::SymmetricTensor> tensors_;   // scratch: the sources' strains
+  mutable std::array<std::vector<double>, 6> superposed_;     // scratch: the outputs' tensors (xx yy zz xy xz yz)
 };
 
 }  // namespace irme::engine

@@ -79,11 +79,21 @@ CsvTable parse_csv(std::string_view text, std::string source) {
       continue;
     }
     std::vector<std::string> cells;
+    cells.reserve(table.header.size());
     std::string cell;
     bool quoted_cell = false;
     bool any_quoted = false;
     bool end_of_record = false;
     while (!end_of_record) {
+      // Fast path: an unquoted cell without a quote up to its end is taken whole.
+      if (!quoted_cell && cell.empty() && i < n && text[i] != '"') {
+        std::size_t k = text.find_first_of(",\r\n\"", i);
+        if (k == std::string_view::npos) k = n;
+        if (k == n || text[k] != '"') {
+          cell.assign(text.data() + i, k - i);
+          i = k;
+        }
+      }
       if (i >= n) {
         end_of_record = true;
       } else if (text[i] == '"' && trim(cell).empty() && !quoted_cell) {

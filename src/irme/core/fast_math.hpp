@@ -1,4 +1,4 @@
-// irme/core/fast_exp.hpp — e^x over arrays, eight lanes at a time.
+// irme/core/fast_math.hpp — e^x and ln x over arrays, eight lanes at a time.
 //
 // The design run's distress sums take about ten million exponentials (strains to powers of a
 // reference strain, log strains back to strains). exp_in_place computes them in vector lanes
@@ -16,5 +16,11 @@ namespace irme {
 
 // x[i] = e^{x[i]} for i < n.
 void exp_in_place(double* x, std::size_t n);
+
+// x[i] = ln x[i] for i < n: x = 2^e·m, m in [√½, √2), ln m = 2·atanh(s), s = (m − 1)/(m + 1),
+// by its series in s² to s²⁰ (truncation below 1e-18, fdlibm's arrangement), plus e·ln 2 in two parts. Within 2 ulp of
+// std::log (test FastMath.*), the same bits on every CPU; arguments that are not positive normal
+// finite numbers (0, negatives, subnormals, +inf, NaN) are std::log's.
+void log_in_place(double* x, std::size_t n);
 
 }  // namespace irme

@@ -1,5 +1,5 @@
-// e^x in vector lanes (irme/core/fast_exp.hpp).
-#include "irme/core/fast_exp.hpp"
+// e^x and ln x in vector lanes (irme/core/fast_math.hpp).
+#include "irme/core/fast_math.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -40,7 +40,41 @@ constexpr double kLow = -708.39, kHigh = 709.0;
   return p * scale;
 }
 
+constexpr double kSqrt2 = 1.41421356237309504880;
+constexpr double kMinNormal = 2.2250738585072014e-308, kMaxFinite = 1.7976931348623157e308;
+
+// ln x for a positive normal finite x.
+[[gnu::always_inline]] inline double log_normal(double x) {
+  std::int64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  const std::int64_t mant = (bits & 0x000fffffffffffffLL) | 0x3ff0000000000000LL;
+  double m;
+  std::memcpy(&m, &mant, sizeof m);
+  const bool high = m > kSqrt2;
+  m = high ? 0.5 * m : m;
+  const double e = static_cast<double>((bits >> 52) - 1023 + (high ? 1 : 0));
+  const double f = m - 1.0, s = f / (2.0 + f), z = s * s;
+  // ln(1 + f) = 2·atanh s = f − (f²/2 − s·(f²/2 + R)), R = 2z·Σ z^j/(2j + 3), j = 0..9 (fdlibm's
+  // arrangement: f exact, the rounding in the small correction; R by Estrin's scheme).
+  const double z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
+  const double q0 = 2.0 / 3.0 + z * (2.0 / 5.0), q1 = 2.0 / 7.0 + z * (2.0 / 9.0), q2 = 2.0 / 11.0 + z * (2.0 / 13.0),
+               q3 = 2.0 / 15.0 + z * (2.0 / 17.0), q4 = 2.0 / 19.0 + z * (2.0 / 21.0);
+  const double R = z * ((q0 + z2 * q1) + z4 * (q2 + z2 * q3) + z8 * q4);
+  const double hfsq = 0.5 * f * f;
+  return e * kLn2Hi - ((hfsq - (s * (hfsq + R) + e * kLn2Lo)) - f);
+}
+
 }  // namespace
+
+IRME_LANE_CLONES void log_in_place(double* x, std::size_t n) {
+  int rare = 0;
+  for (std::size_t i = 0; i < n; ++i) rare |= !(x[i] >= kMinNormal && x[i] <= kMaxFinite);
+  if (rare) {
+    for (std::size_t i = 0; i < n; ++i) x[i] = x[i] >= kMinNormal && x[i] <= kMaxFinite ? log_normal(x[i]) : std::log(x[i]);
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i) x[i] = log_normal(x[i]);
+}
 
 // Arrays without a value above kHigh or NaN (the usual case) in one loop the compiler vectorises
 // (lanes of the clone's width), with 0 below kLow; others value by value, std::exp outside the range.

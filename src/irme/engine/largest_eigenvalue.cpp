@@ -1,0 +1,70 @@
+// The largest eigenvalue of symmetric 3×3 tensors by Smith's closed form without trigonometric
+// calls (irme/engine/largest_eigenvalue.hpp).
+#include "irme/engine/largest_eigenvalue.hpp"
+
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "irme/core/lanes.hpp"
+
+namespace irme::engine {
+
+namespace {
+
+constexpr int kDegree = 20;
+
+// Chebyshev coefficients of C(s) = cos(⅔·acos s) in t = 2s − 1 on s ∈ [0, 1], from its values at
+// 48 Chebyshev points (long double sums).
+std::array<double, kDegree + 1> chebyshev_coefficients() {
+  constexpr int N = 48;
+  std::array<double, kDegree + 1> c{};
+  for (int j = 0; j <= kDegree; ++j) {
+    long double sum = 0.0L;
+    for (int k = 0; k < N; ++k) {
+      const long double angle = std::numbers::pi_v<long double> * (k + 0.5L) / N;
+      const long double s = (std::cos(angle) + 1.0L) / 2.0L;
+      sum += std::cos(2.0L / 3.0L * std::acos(s)) * std::cos(j * angle);
+    }
+    c[static_cast<std::size_t>(j)] = static_cast<double>(sum * 2.0L / N / (j == 0 ? 2.0L : 1.0L));
+  }
+  return c;
+}
+
+const std::array<double, kDegree + 1>& coefficients() {
+  static const auto c = chebyshev_coefficients();
+  return c;
+}
+
+}  // namespace
+
+IRME_LANE_CLONES void largest_eigenvalues(const double* xx, const double* yy, const double* zz, const double* xy,
+                                          const double* xz, const double* yz, double* out, std::size_t n) {
+  const double* c = coefficients().data();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double q = (xx[i] + yy[i] + zz[i]) / 3.0;
+    const double a = xx[i] - q, b = yy[i] - q, d = zz[i] - q;
+    const double off = xy[i] * xy[i] + xz[i] * xz[i] + yz[i] * yz[i];
+    const double p2 = (a * a + b * b + d * d + 2.0 * off) / 6.0;
+    const bool isotropic = !(p2 > 0.0);
+    const double p = std::sqrt(isotropic ? 1.0 : p2);
+    const double det = a * (b * d - yz[i] * yz[i]) - xy[i] * (xy[i] * d - yz[i] * xz[i]) + xz[i] * (xy[i] * yz[i] - b * xz[i]);
+    double r = det / (2.0 * p2 * p);
+    r = r < -1.0 ? -1.0 : r;
+    r = r > 1.0 ? 1.0 : r;
+    const double s = std::sqrt(0.5 * (1.0 + r));
+    // Clenshaw's recurrence for Σ c_j T_j(t), t = 2s − 1.
+    const double t2 = 2.0 * (2.0 * s - 1.0);
+    double b1 = 0.0, b2 = 0.0;
+#pragma GCC unroll 20
+    for (int j = kDegree; j >= 1; --j) {
+      const double b0 = c[j] + t2 * b1 - b2;
+      b2 = b1;
+      b1 = b0;
+    }
+    const double cos_third = c[0] + 0.5 * t2 * b1 - b2;
+    out[i] = isotropic ? q : q + 2.0 * p * cos_third;
+  }
+}
+
+}  // namespace irme::engine
