@@ -1,8 +1,7 @@
 // largest_eigenvalues (irme/engine/largest_eigenvalue.hpp) against Eigen's iterative symmetric
-// solver: within 2e-15·(1 + norm/gap) of the norm, gap the difference of the two largest
-// eigenvalues (the conditioning of every closed form: Eigen's computeDirect, printed alongside,
-// has the same errors), exact for multiples of the identity and simple diagonal cases, and the
-// same values in a vector's lanes as alone.
+// solver: within 1e-13 of the norm whatever the gap between the two largest eigenvalues (Eigen's
+// closed form computeDirect, printed alongside, loses accuracy like 1e-16·norm/gap), exact for
+// multiples of the identity and simple diagonal cases, the same values in lanes as alone.
 #include "irme/engine/largest_eigenvalue.hpp"
 
 #include <algorithm>
@@ -66,13 +65,13 @@ TEST(LargestEigenvalue, MatchesEigensIterativeSolver) {
     const int b = std::clamp(static_cast<int>(-std::log10(std::max(gap / norm, 1e-30))), 0, 7);
     bucket[b] = std::max(bucket[b], err);
     bucket_direct[b] = std::max(bucket_direct[b], err_direct);
-    EXPECT_LE(err, 2e-15 * (1.0 + norm / std::max(gap, 1e-300))) << i;
+    EXPECT_LE(err, 1e-13) << i;
     if (gap > 1e-6 * norm) worst_separated = std::max(worst_separated, err);
     else worst_close = std::max(worst_close, err);
   }
   for (int b = 0; b < 8; ++b) std::printf("gap/norm ~1e-%d: closed form %.2e, computeDirect %.2e\n", b, bucket[b], bucket_direct[b]);
-  EXPECT_LT(worst_separated, 1e-9);
-  EXPECT_LT(worst_close, 1e-7);
+  EXPECT_LT(worst_separated, 1e-13);
+  EXPECT_LT(worst_close, 1e-13);
   RecordProperty("worst_separated", fmt::format("{:.3g}", worst_separated));
   RecordProperty("worst_close", fmt::format("{:.3g}", worst_close));
 }

@@ -2,9 +2,12 @@
 // calls (irme/engine/largest_eigenvalue.hpp).
 #include "irme/engine/largest_eigenvalue.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
+
+#include <Eigen/Eigenvalues>
 
 #include "irme/core/lanes.hpp"
 
@@ -36,11 +39,22 @@ const std::array<double, kDegree + 1>& coefficients() {
   return c;
 }
 
+// Below this s = cos(θ/2) the two largest eigenvalues nearly coincide and the closed form's
+// error, about 1e-17/s of the norm, is handed to the iterative solver.
+constexpr double kNearDouble = 1e-3;
+
+double largest_iterative(double xx, double yy, double zz, double xy, double xz, double yz) {
+  Eigen::Matrix3d M;
+  M << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(M, Eigen::EigenvaluesOnly).eigenvalues()[2];
+}
+
 }  // namespace
 
 IRME_LANE_CLONES void largest_eigenvalues(const double* xx, const double* yy, const double* zz, const double* xy,
                                           const double* xz, const double* yz, double* out, std::size_t n) {
   const double* c = coefficients().data();
+  int near_double = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double q = (xx[i] + yy[i] + zz[i]) / 3.0;
     const double a = xx[i] - q, b = yy[i] - q, d = zz[i] - q;
@@ -64,6 +78,18 @@ IRME_LANE_CLONES void largest_eigenvalues(const double* xx, const double* yy, co
     }
     const double cos_third = c[0] + 0.5 * t2 * b1 - b2;
     out[i] = isotropic ? q : q + 2.0 * p * cos_third;
+    near_double |= !isotropic && s < kNearDouble;
+  }
+  if (!near_double) return;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double q = (xx[i] + yy[i] + zz[i]) / 3.0;
+    const double a = xx[i] - q, b = yy[i] - q, d = zz[i] - q;
+    const double p2 = (a * a + b * b + d * d + 2.0 * (xy[i] * xy[i] + xz[i] * xz[i] + yz[i] * yz[i])) / 6.0;
+    if (!(p2 > 0.0)) continue;
+    const double p = std::sqrt(p2);
+    const double det = a * (b * d - yz[i] * yz[i]) - xy[i] * (xy[i] * d - yz[i] * xz[i]) + xz[i] * (xy[i] * yz[i] - b * xz[i]);
+    const double r = std::clamp(det / (2.0 * p2 * p), -1.0, 1.0);
+    if (std::sqrt(0.5 * (1.0 + r)) < kNearDouble) out[i] = largest_iterative(xx[i], yy[i], zz[i], xy[i], xz[i], yz[i]);
   }
 }
 

@@ -6,11 +6,11 @@
 // with cos(θ/3) = C(√((1 + cos θ)/2)), C(s) = cos(⅔·acos s), which is analytic on [0, 1]: a
 // Chebyshev series of degree 20 (coefficients computed once; truncation below 1e-17) replaces the
 // trigonometric calls, so a loop the compiler vectorises (AVX-512/AVX2 clones, core/lanes.hpp)
-// computes eight tensors at a time, the same bits on every CPU. Accuracy (test
-// LargestEigenvalue.*): within 2e-15·(1 + ‖A‖/gap) of ‖A‖ against Eigen's iterative solver, gap
-// the difference of the two largest eigenvalues — the cubic's root is ill-conditioned where they
-// nearly coincide, and Eigen's closed form (computeDirect) has the same errors. p = 0 (a multiple
-// of I) gives q.
+// computes eight tensors at a time, the same bits on every CPU. Where the two largest eigenvalues
+// nearly coincide (cos(θ/2) < 1e-3) the cubic's root is ill-conditioned — any closed form, Eigen's
+// computeDirect included, loses accuracy like 1e-16·‖A‖/gap — and those tensors go to Eigen's
+// iterative solver. Accuracy (test LargestEigenvalue.*): within 1e-13 of ‖A‖ against the iterative
+// solver for any gap. p = 0 (a multiple of I) gives q.
 #pragma once
 
 #include <cstddef>
