@@ -291,19 +291,22 @@ def calibrate(project, measured, *, parameters=("/shift_factor",), set=None, max
     return _check(r, check, FitError, "the calibration")
 
 
-def design(project, *, set=None, directory=None, exact=False, as_frame=None, check=True):
+def design(project, *, set=None, directory=None, exact=False, threads=1, as_frame=None, check=True):
     """Runs a pavement's design life (as ``irme design``, deterministic) and returns it in memory.
 
     ``project``: a design project file path or a dict (docs/design-project.md); ``directory``
     resolves the dict's relative file names; ``set``: overrides as the CLI's --set; ``exact``: the
-    brute-force responses (as ``--exact``). Monte Carlo (a ``variability`` block) runs from the CLI.
+    brute-force responses (as ``--exact``); ``threads``: threads of the run (as ``--threads``; 0 =
+    all cores; the results do not depend on it). Monte Carlo (a ``variability`` block) runs from the CLI.
 
     Returns a Result: usable, message, increments, failures ({"cracking": {limit (PWC %),
     age_years}, "rutting": {limit (m), age_years}}, age None when not reached), distress (distress.csv: one row per increment),
     periods (periods.csv), summary (summary.json), files (name -> text, as the CLI writes them).
     Raises SimulationError if the run stopped on a numerical failure (unless check=False).
     """
-    r = Result(_irme._design(_project_arg(project), _sets(set), directory, bool(exact)))
+    if isinstance(threads, bool) or not isinstance(threads, int) or threads < 0:
+        raise ValueError(f"threads: expected an integer >= 0, got {threads!r}")
+    r = Result(_irme._design(_project_arg(project), _sets(set), directory, bool(exact), threads))
     r["distress"] = _frame(r["distress"], as_frame)
     r["periods"] = _frame(r["periods"], as_frame)
     return _check(r, check, SimulationError, "the design run")

@@ -172,11 +172,12 @@ void bind_simulate(py::module_& m) {
         py::arg("project"), py::arg("measured"), py::arg("parameters"), py::arg("set"), py::arg("max_iterations"),
         py::arg("directory"));
   m.def("_design",
-        [](py::object project, const std::vector<std::string>& sets, py::object directory, bool exact) {
+        [](py::object project, const std::vector<std::string>& sets, py::object directory, bool exact, unsigned threads) {
           auto [doc, dir] = project_document(project, sets, directory);
           const design::DesignProject p = design::parse_design_project(doc, dir);
           design::DesignRunOptions ro;
           ro.exact = exact;
+          ro.threads = threads;
           design::DesignResult r;
           std::vector<io::OutputFile> files;
           {
@@ -205,7 +206,7 @@ void bind_simulate(py::module_& m) {
           d["files"] = files_dict(files);
           return d;
         },
-        py::arg("project"), py::arg("set"), py::arg("directory"), py::arg("exact"));
+        py::arg("project"), py::arg("set"), py::arg("directory"), py::arg("exact"), py::arg("threads"));
 }
 
 }  // namespace irme::python

@@ -55,3 +55,12 @@ def test_design_bad_input_carries_the_cli_message(cli, tmp_path):
     with pytest.raises(ValueError) as e:
         irme.design(PROJECT, set=bad)
     assert str(e.value) == cli_error(p)
+
+
+def test_design_threads_give_the_same_files_and_bad_counts_are_refused():
+    one = irme.design(PROJECT, set=SHORT, threads=1, as_frame=False)
+    two = irme.design(PROJECT, set=SHORT, threads=2, as_frame=False)
+    for name in ("distress.csv", "periods.csv"):
+        assert one.files[name] == two.files[name], name
+    with pytest.raises(ValueError, match="threads"):
+        irme.design(PROJECT, set=SHORT, threads=-1)

@@ -52,7 +52,12 @@ constexpr double kMinNormal = 2.2250738585072014e-308, kMaxFinite = 1.7976931348
   std::memcpy(&m, &mant, sizeof m);
   const bool high = m > kSqrt2;
   m = high ? 0.5 * m : m;
-  const double e = static_cast<double>((bits >> 52) - 1023 + (high ? 1 : 0));
+  // The exponent field as a double without an integer conversion (2^52 + field − 2^52), which
+  // AVX-512F has no vector instruction for.
+  const std::int64_t field = (bits >> 52) | 0x4330000000000000LL;
+  double e;
+  std::memcpy(&e, &field, sizeof e);
+  e = (e - 4503599627370496.0) - 1023.0 + (high ? 1.0 : 0.0);
   const double f = m - 1.0, s = f / (2.0 + f), z = s * s;
   // ln(1 + f) = 2·atanh s = f − (f²/2 − s·(f²/2 + R)), R = 2z·Σ z^j/(2j + 3), j = 0..9 (fdlibm's
   // arrangement: f exact, the rounding in the small correction; R by Estrin's scheme).
@@ -68,7 +73,7 @@ constexpr double kMinNormal = 2.2250738585072014e-308, kMaxFinite = 1.7976931348
 
 IRME_LANE_CLONES void log_in_place(double* x, std::size_t n) {
   int rare = 0;
-  for (std::size_t i = 0; i < n; ++i) rare |= !(x[i] >= kMinNormal && x[i] <= kMaxFinite);
+  for (std::size_t i = 0; i < n; ++i) rare |= int(!(x[i] >= kMinNormal)) | int(!(x[i] <= kMaxFinite));
   if (rare) {
     for (std::size_t i = 0; i < n; ++i) x[i] = x[i] >= kMinNormal && x[i] <= kMaxFinite ? log_normal(x[i]) : std::log(x[i]);
     return;
@@ -80,7 +85,7 @@ IRME_LANE_CLONES void log_in_place(double* x, std::size_t n) {
 // (lanes of the clone's width), with 0 below kLow; others value by value, std::exp outside the range.
 IRME_LANE_CLONES void exp_in_place(double* x, std::size_t n) {
   int rare = 0;
-  for (std::size_t i = 0; i < n; ++i) rare |= !(x[i] <= kHigh);
+  for (std::size_t i = 0; i < n; ++i) rare |= int(!(x[i] <= kHigh));
   if (rare) {
     for (std::size_t i = 0; i < n; ++i) x[i] = x[i] < kLow ? 0.0 : x[i] <= kHigh ? exp_in_range(x[i]) : std::exp(x[i]);
     return;
