@@ -17,6 +17,8 @@
 #include "irme/core/error.hpp"
 #include "irme/design/design.hpp"
 #include "irme/engine/temperatures.hpp"
+#include "irme/io/json_input.hpp"
+#include "irme/traffic/traffic.hpp"
 #include "irme/simulate/hvs_simulation.hpp"
 
 namespace {
@@ -391,3 +393,49 @@ TEST(DesignCommittedState, AFailingPeriodRecordsOnlyTheCommittedIncrements) {
   EXPECT_EQ(progress, (std::vector<std::size_t>{1, 2}));
   EXPECT_GT(r.increments[1].damage[0], r.increments[0].damage[0]);
 }
+
+namespace {
+
+// "reference_loads": "auto" (the default) takes the fewest log-spaced reference loads, at least
+// 3, whose neighbours are at most 2× apart: the example's tyre loads span 2.5–40 kN (16×: 5
+// loads); halving its lightest bracket makes the span 32× (6 loads); an integer is used as given;
+// anything else is refused naming the field.
+TEST(DesignNumerics, AutoReferenceLoadsAreNeighboursAtMostTwiceApart) {
+  DesignProject p = example_first_years(0.1);
+  ASSERT_EQ(p.numerics.reference_loads, 0);
+  irme::design::DesignRunOptions o;
+  o.temperatures = irme::design::precompute_temperatures(p);
+  const auto five = irme::design::run_design(p, o);
+  EXPECT_EQ(five.reference_loads, 5u);
+  EXPECT_EQ(five.solves, 5u * five.periods.size());
+  double lightest = 1e300;
+  std::size_t gi = 0, bi = 0;
+  for (std::size_t g = 0; g < p.traffic.groups.size(); ++g)
+    for (std::size_t b = 0; b < p.traffic.groups[g].brackets.size(); ++b) {
+      const double tyre = p.traffic.groups[g].brackets[b].load_N /
+                          (2.0 * irme::traffic::axles_per_group(p.traffic.groups[g].type) * irme::traffic::tyres_per_hub(p.traffic.groups[g].type));
+      if (tyre < lightest) lightest = tyre, gi = g, bi = b;
+    }
+  p.traffic.groups[gi].brackets[bi].load_N *= 0.5;
+  EXPECT_EQ(irme::design::run_design(p, o).reference_loads, 6u);
+  p.numerics.reference_loads = 3;
+  EXPECT_EQ(irme::design::run_design(p, o).reference_loads, 3u);
+  const auto doc = [](const json& v) {
+    json d = irme::io::read_json_file(std::filesystem::path(IRME_SOURCE_DIR) / "examples/design-sacramento/project.json");
+    d["numerics"] = {{"reference_loads", v}};
+    return d;
+  };
+  const auto dir = std::filesystem::path(IRME_SOURCE_DIR) / "examples/design-sacramento";
+  EXPECT_EQ(irme::design::parse_design_project(doc("auto"), dir).numerics.reference_loads, 0);
+  EXPECT_EQ(irme::design::parse_design_project(doc(7), dir).numerics.reference_loads, 7);
+  for (const json& bad : {json("many"), json(1), json(2.5), json(13)}) {
+    try {
+      irme::design::parse_design_project(doc(bad), dir);
+      ADD_FAILURE() << bad.dump();
+    } catch (const irme::InputError& e) {
+      EXPECT_EQ(e.where(), "/numerics/reference_loads") << bad.dump();
+    }
+  }
+}
+
+}  // namespace

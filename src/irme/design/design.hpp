@@ -163,8 +163,8 @@ struct DesignRunOptions {
   std::function<void(std::size_t, std::size_t)> progress;
   std::shared_ptr<const engine::HourlyTemperatures> temperatures;  // null: computed by run_design
   // Threads of the run's own loops (a period's reference solves and axle groups), the caller
-  // included; 0 = the hardware's count. The outputs do not depend on it. Monte Carlo and batch
-  // runs use 1 per run and spread their runs over threads instead.
+  // included; 0 = the hardware's count, and never more than it. The outputs do not depend on it.
+  // Monte Carlo and batch runs use 1 per run and spread their runs over threads instead.
   unsigned threads = 1;
 };
 

@@ -6,6 +6,7 @@
 #include <map>
 #include <numbers>
 #include <set>
+#include <thread>
 
 #include <fmt/core.h>
 
@@ -400,7 +401,9 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
   std::vector<response::Structure> ref_structure(R);
   // The loops of a period on threads (DesignRunOptions::threads): the reference solves, then the
   // axle groups; every task writes its own outputs, so the run does not depend on the count.
-  TaskTeam team(options.threads);
+  // (At most one thread per core: the team's workers spin between loops.)
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  TaskTeam team(options.threads == 0 ? cores : std::min(options.threads, cores));
   std::vector<std::size_t> group_order(G);  // groups with the most outputs first
   for (std::size_t g = 0; g < G; ++g) group_order[g] = g;
   std::stable_sort(group_order.begin(), group_order.end(), [&](std::size_t x, std::size_t y) {
@@ -435,7 +438,13 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     Date mid_date;
     int doy = 0;
     double age_months = 0.0, trucks = 0.0;
+    std::vector<double> seasonal;  // per layer: the seasonal factor of the representative day (unbound layers)
   } cur;
+  // Per load (the 40 kN dual wheel, then 2 × each reference tyre load) and unbound layer: (P/P_ref)^n.
+  std::vector<std::vector<double>> load_factor(R + 1, std::vector<double>(n, 1.0));
+  for (std::size_t k = 0; k <= R; ++k)
+    for (std::size_t i = A; i < n; ++i)
+      load_factor[k][i] = materials::unbound_load_factor(layers[i].spec.unbound, k == 0 ? 40e3 : 2.0 * refs[k - 1]);
   const auto period_where = [&](std::int64_t inc, int per) {
     return fmt::format("increment {} ({}), period {}", inc + 1, format_date(cur.mid_date), per + 1);
   };
@@ -453,6 +462,8 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     cur.mid_date = civil_from_days(start_day + cur.mid);
     cur.doy = day_of_year(cur.mid_date);
     cur.age_months = materials::age_months_from_days(double(cur.mid) + 0.5);
+    cur.seasonal.assign(n, 1.0);
+    for (std::size_t i = A; i < n; ++i) cur.seasonal[i] = materials::seasonal_factor(layers[i].seasonal, cur.doy);
     cur.trucks = tr.trucks_between(double(cur.d0) / 365.0, double(cur.d1) / 365.0, daily0);
     auto& rec = r.increment;
     rec.increment = static_cast<std::size_t>(inc) + 1;
@@ -468,7 +479,6 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     const auto per = static_cast<std::size_t>(per_);
     auto& rec = r.increment;
     const std::int64_t d0 = cur.d0, d1 = cur.d1, mid = cur.mid;
-    const int doy = cur.doy;
     const double inc_trucks = cur.trucks;
     const auto& q = periods[per];
     const auto hour_of = [&](std::int64_t dd, int j) {  // run hour of the period's hour j on day dd
@@ -556,20 +566,21 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         k[i] = materials::interface_k(layers[i].spec.interface_below, esal_k);
         bond[i] = materials::bond_degree(k[i], set.full_slip_Pa_per_m, set.full_bond_Pa_per_m);
       }
-      // Unbound moduli top down at dual-wheel load P (= 2 × tyre load) × the seasonal factor.
-      const auto unbound_into = [&](std::vector<double>& Ev, double P_dual) {
+      // Unbound moduli top down at dual-wheel load P (= 2 × tyre load: load_factor[k] of load k,
+      // the 40 kN reference and the reference loads) × the seasonal factor.
+      const auto unbound_into = [&](std::vector<double>& Ev, std::size_t load) {
         for (std::size_t i = A; i < n; ++i) {
           const double S = materials::bending_stiffness_Nmm(h, Ev, bond, i);
-          Ev[i] = materials::unbound_modulus_MPa(layers[i].spec.unbound, S, P_dual) * materials::seasonal_factor(layers[i].seasonal, doy);
+          Ev[i] = materials::unbound_modulus_MPa_at(layers[i].spec.unbound, S, load_factor[load][i]) * cur.seasonal[i];
           if (!std::isfinite(Ev[i]) || !(Ev[i] > 0.0))
             throw engine::StepFailure(fmt::format("the modulus of layer \"{}\" is {} MPa", layers[i].spec.name, Ev[i]));
         }
       };
-      const auto unbound = [&](double P_dual) {
-        unbound_into(E, P_dual);
+      const auto unbound = [&](std::size_t load) {
+        unbound_into(E, load);
         for (std::size_t i = A; i < n; ++i) Ei[i] = E[i];
       };
-      unbound(40e3);
+      unbound(0);
       cp.modulus_MPa = E;
       for (std::size_t i = 0; i < n; ++i) {
         if (!std::isfinite(E[i]) || !(E[i] > 0.0))
@@ -580,7 +591,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
       const std::vector<double> E_unbound_40 = E;
       // The reference structures (unbound moduli at each reference load), solved on the team.
       for (std::size_t r = 0; r < R; ++r) {
-        unbound(2.0 * refs[r]);
+        unbound(r + 1);
         ref_structure[r] = structure_of(E, k);
       }
       if (responders.empty()) {
@@ -590,7 +601,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         for (std::size_t r = 0; r < R; ++r) {
           std::vector<double> El = E;
           for (std::size_t a = 0; a < A; ++a) El[a] = std::max(E[a], E_stiff[a]);
-          unbound_into(El, 2.0 * refs[r]);
+          unbound_into(El, r + 1);
           layout[r] = structure_of(El, k);
         }
         responders.resize(R);

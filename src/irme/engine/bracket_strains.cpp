@@ -103,7 +103,8 @@ void BracketStrains::update_group(std::size_t g) {
     log_in_place(L.data(), static_cast<std::size_t>(L.size()));
     // A bracket at a reference load has a unit row of weights: its row is that reference's, exactly.
     Eigen::ArrayXXd& out = log_[g];
-    out = (weights_[g] * L).array();
+    out.resize(weights_[g].rows(), L.cols());
+    out.matrix().noalias() = weights_[g].lazyProduct(L);  // coefficient-based: the inner dimension is R (a few)
     const auto& exact = exact_[g];
     for (std::size_t s = 0; s < S; ++s) {
       const Block& blk = blocks_[s * groups_ + g];

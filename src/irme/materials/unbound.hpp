@@ -13,7 +13,9 @@
 
 #include <cmath>
 #include <cstddef>
+#include <array>
 #include <span>
+#include <vector>
 
 namespace irme::materials {
 
@@ -44,13 +46,22 @@ inline double bending_stiffness_Nmm(std::span<const double> thickness_m, std::sp
   for (std::size_t j = 0; j < m; ++j)
     if (bond_degree[j] > 0.0 && bond_degree[j] < 1.0) ++partial_count;
   if (partial_count > 16) partial_count = 16;  // guard; never happens with real structures
+  // Each layer's h·E^(1/3) once (not once per combination of interface states).
+  std::array<double, 32> small{};
+  std::vector<double> large;
+  double* hc = small.data();
+  if (n > small.size()) {
+    large.resize(n);
+    hc = large.data();
+  }
+  for (std::size_t i = 0; i < n; ++i) hc[i] = thickness_m[i] * 1e3 * std::cbrt(modulus_MPa[i]);
   // Enumerate states of the partial interfaces; fully bonded / slipped ones are fixed.
   const std::size_t combos = std::size_t{1} << partial_count;
   for (std::size_t c = 0; c < combos; ++c) {
     double weight = 1.0, s = 0.0, group = 0.0;
     std::size_t bit = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      group += thickness_m[i] * 1e3 * std::cbrt(modulus_MPa[i]);
+      group += hc[i];
       if (i + 1 < n) {
         const double b = bond_degree[i];
         bool bonded;
@@ -80,8 +91,15 @@ inline double confinement_factor(const UnboundProperties& u, double S_Nmm) {
 }
 
 // Unbound modulus (MPa) for bending stiffness S (N·mm) above and dual-wheel load P (N).
+inline double unbound_load_factor(const UnboundProperties& u, double wheel_load_N) {
+  return std::pow(wheel_load_N / u.P_ref_N, u.load_exponent);
+}
+// The same with the load factor (unbound_load_factor) computed once for a load used many times.
+inline double unbound_modulus_MPa_at(const UnboundProperties& u, double S_Nmm, double load_factor) {
+  return u.E0_Pa * 1e-6 * confinement_factor(u, S_Nmm) * load_factor;
+}
 inline double unbound_modulus_MPa(const UnboundProperties& u, double S_Nmm, double wheel_load_N) {
-  return u.E0_Pa * 1e-6 * confinement_factor(u, S_Nmm) * std::pow(wheel_load_N / u.P_ref_N, u.load_exponent);
+  return unbound_modulus_MPa_at(u, S_Nmm, unbound_load_factor(u, wheel_load_N));
 }
 
 }  // namespace irme::materials
