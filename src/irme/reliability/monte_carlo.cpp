@@ -75,19 +75,18 @@ MonteCarloResult run_monte_carlo(const design::DesignProject& project, const Var
   for (const auto& L : project.layers) mean_h.push_back(L.spec.thickness_m);
   const auto n = static_cast<std::size_t>(options.realisations);
   std::atomic<std::size_t> done{0};
-  // Index n is the deterministic run of the mean project; 0 .. n−1 the realisations.
-  struct Run {
+  struct Run {  // one realisation
     Sample sample;
     RealisationOutcome outcome;
-    std::optional<design::DesignResult> full;  // the deterministic run only
   };
-  auto runs = parallel_map(n + 1, options.threads, [&](std::size_t i) {
+  // The mean project's run first, on every thread (its own loops: DesignRunOptions::threads),
+  // then the realisations one per thread: an odd count of runs no longer leaves one thread a
+  // whole run behind the other at the end.
+  design::DesignRunOptions mean_options = ro;
+  mean_options.threads = resolve_threads(options.threads, 1 << 20);
+  design::DesignResult mean = design::run_design(project, mean_options);
+  auto runs = parallel_map(n, options.threads, [&](std::size_t i) {
     Run run;
-    if (i == n) {
-      run.full = design::run_design(project, ro);
-      run.outcome = outcome_of(*run.full);
-      return run;
-    }
     run.sample = sample_realisation(variability, mean_h, options.seed, i);
     const design::DesignProject pi = realisation_project(project, run.sample);
     try {
@@ -102,7 +101,7 @@ MonteCarloResult run_monte_carlo(const design::DesignProject& project, const Var
     if (options.progress) options.progress(d, n);
     return run;
   });
-  out.deterministic = std::move(*runs[n].full);
+  out.deterministic = std::move(mean);
   ReliabilityReport& rep = out.report;
   rep.variability = variability;
   rep.seed = options.seed;
