@@ -26,6 +26,7 @@ using FarPoint = GroupResponder::FarPoint;
 struct Plan {
   std::vector<response::EvaluationPoint> points;
   std::vector<FarPoint> far;  // sources points.size() + k
+  std::vector<std::pair<std::size_t, double>> far_nodes;  // the far points' (axis point, weight)
   std::vector<std::vector<std::tuple<std::size_t, bool, bool>>> terms;  // (source, mirror x, mirror y)
   std::vector<std::size_t> group_offset;
   std::size_t size = 0;
@@ -145,7 +146,9 @@ Plan make_plan(const std::vector<StrainStation>& stations, const std::vector<Gro
           fp.s = pos[far[k]].second / r;
           fp.vertical = vertical;
           const auto w = barycentric_weights(nodes, r);
-          for (std::size_t q = 0; q < nodes.size(); ++q) fp.nodes.push_back({node_point[q], w[q]});
+          fp.first_node = plan.far_nodes.size();
+          fp.node_count = nodes.size();
+          for (std::size_t q = 0; q < nodes.size(); ++q) plan.far_nodes.push_back({node_point[q], w[q]});
           source[s][far[k]] = kFar + plan.far.size();
           plan.far.push_back(std::move(fp));
         }
@@ -177,6 +180,7 @@ GroupResponder::GroupResponder(const response::Structure& layout, std::vector<St
   model_ = std::make_unique<response::ResponseModel>(make_model(layout, F, p, plan.points, kernel_order));
   n_points_ = plan.points.size();
   far_ = std::move(plan.far);
+  far_nodes_ = std::move(plan.far_nodes);
   point_begin_ = std::move(plan.point_begin);
   far_begin_ = std::move(plan.far_begin);
   group_offset_ = std::move(plan.group_offset);
@@ -185,11 +189,6 @@ GroupResponder::GroupResponder(const response::Structure& layout, std::vector<St
   for (std::size_t i = 0; i < plan.terms.size(); ++i) {
     for (const auto& [pt, mx, my] : plan.terms[i]) terms_.push_back({static_cast<std::uint32_t>(pt), mx, my});
     term_begin_.push_back(terms_.size());
-  }
-  far_node_begin_.push_back(0);
-  for (const FarPoint& f : far_) {
-    for (const auto& [pt, w] : f.nodes) far_nodes_.push_back({static_cast<std::uint32_t>(pt), w});
-    far_node_begin_.push_back(far_nodes_.size());
   }
   // The work of each station in stations(): its points' integrals, and its outputs' sums (with a
   // 3×3 eigenvalue problem, weighed as 50 products, for the largest principal strain).
@@ -241,10 +240,11 @@ void GroupResponder::stations(std::size_t part, std::size_t parts, std::vector<d
     const FarPoint& f = far_[k];
     double rr = 0.0, tt = 0.0, zz = 0.0, rz = 0.0;
     const auto* nodes = far_nodes_.data();
+    const std::size_t q0 = f.first_node, q1 = f.first_node + f.node_count;
     if (f.vertical) {
-      for (std::size_t q = far_node_begin_[k]; q < far_node_begin_[k + 1]; ++q) zz += nodes[q].second * responses_[nodes[q].first].strain.zz;
+      for (std::size_t q = q0; q < q1; ++q) zz += nodes[q].second * responses_[nodes[q].first].strain.zz;
     } else {
-      for (std::size_t q = far_node_begin_[k]; q < far_node_begin_[k + 1]; ++q) {
+      for (std::size_t q = q0; q < q1; ++q) {
         const double w = nodes[q].second;
         const auto& e = responses_[nodes[q].first].strain;
         zz += w * e.zz;

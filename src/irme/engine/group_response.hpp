@@ -87,9 +87,11 @@ class GroupResponder {
   std::size_t engine_points() const { return n_points_; }
   std::size_t interpolated_points() const { return far_.size(); }
 
-  // A far-field position: its strains from the axis points' (weights) at its angle (cos, sin).
+  // A far-field position: its strains from the axis points' (weights) at its angle (cos, sin);
+  // its (engine point on the x axis, weight) pairs are node_count entries of the responder's
+  // far-field nodes from first_node.
   struct FarPoint {
-    std::vector<std::pair<std::size_t, double>> nodes;  // (engine point on the x axis, weight)
+    std::size_t first_node = 0, node_count = 0;
     double c = 1.0, s = 0.0;
     bool vertical = false;
   };
@@ -110,8 +112,7 @@ class GroupResponder {
   std::unique_ptr<response::ResponseModel> model_;
   std::size_t n_points_ = 0;
   std::vector<FarPoint> far_;
-  std::vector<std::pair<std::uint32_t, double>> far_nodes_;  // every far point's (axis point, weight), point by point
-  std::vector<std::size_t> far_node_begin_;                  // per far point (and one past the last)
+  std::vector<std::pair<std::size_t, double>> far_nodes_;  // every far point's (axis point, weight), point by point
   std::vector<std::size_t> point_begin_, far_begin_;  // per station (and one past): its engine and far points
   std::vector<double> work_before_;                     // per station (and one past): the stations() work before it
   mutable std::vector<response::PointResponse> responses_;  // scratch of solve() (one object per thread)

@@ -262,7 +262,7 @@ struct ResponseModel::Impl {
 
   void build(const Structure& s, const SolverOptions& o);
   void run(const Structure& s, std::vector<PointResponse>& out);
-  // run() in stages (ResponseModel::begin/nodes/points).
+  // run() in stages (ResponseModel::begin/nodes/evaluate).
   void begin(const Structure& s, std::vector<PointResponse>& out);
   void nodes(std::size_t part, std::size_t parts);
   void evaluate(std::size_t first_point, std::size_t last_point, std::vector<PointResponse>& out);
