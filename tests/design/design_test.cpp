@@ -397,7 +397,7 @@ TEST(DesignCommittedState, AFailingPeriodRecordsOnlyTheCommittedIncrements) {
 namespace {
 
 // "reference_loads": "auto" (the default) takes the fewest log-spaced reference loads, at least
-// 3, whose neighbours are at most 2× apart: the example's tyre loads span 2.5–40 kN (16×: 5
+// 5, whose neighbours are at most 2× apart: the example's tyre loads span 2.5–40 kN (16×: 5
 // loads); halving its lightest bracket makes the span 32× (6 loads); an integer is used as given;
 // anything else is refused naming the field.
 TEST(DesignNumerics, AutoReferenceLoadsAreNeighboursAtMostTwiceApart) {

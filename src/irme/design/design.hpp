@@ -100,7 +100,7 @@ inline constexpr double kMaxReferenceLoadRatio = 2.0;
 struct Numerics {
   bool exact = false;       // brute force: one solve per distinct tyre load × period
   // Solves per period in the fast method (tyre loads, log-spaced); 0 = "auto": the fewest, at
-  // least 3, whose neighbours are at most kMaxReferenceLoadRatio apart in load.
+  // least 5, whose neighbours are at most kMaxReferenceLoadRatio apart in load.
   int reference_loads = 0;
   int kernel_order = 8;     // response::SolverOptions::kernel_order of the design's solves (8 or 12)
   // Cumulative ESAL at which a period's interface stiffnesses (slip tables) are taken: the middle
