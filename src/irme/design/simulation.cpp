@@ -415,6 +415,12 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     std::vector<double> unbound_critical, unbound_top, unbound_second;  // per unbound rutting model
     Eigen::ArrayXXd scratch;                                       // brackets × outputs
   };
+  // The distress laws' constants in log strain (per asphalt layer, per sublayer).
+  const double log_strain_floor = std::log(set.strain_floor_microstrain), log_rut_ref = std::log(kRutReferenceStrain * 1e6);
+  std::vector<double> log_fatigue_ref(A), rut_inv_k(sublayers.size());
+  for (std::size_t a = 0; a < A; ++a) log_fatigue_ref[a] = std::log(layers[a].spec.asphalt.fatigue.strain_ref_microstrain);
+  for (std::size_t j = 0; j < sublayers.size(); ++j)
+    rut_inv_k[j] = 1.0 / materials::mepdg_asphalt_exponent(*layers[sublayers[j].layer].asphalt_rutting);
   std::vector<GroupTerms> terms(G);
   for (auto& t : terms) {
     t.fatigue.assign(A, 0.0);
@@ -653,21 +659,16 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         Eigen::ArrayXXd& x = t.scratch;  // reused: no allocation once sized
         // Fatigue (time hardening): the loads as equivalent loads at the reference strain (MNp ∝ ε^β).
         for (std::size_t a = 0; a < A; ++a) {
-          const auto& fat = layers[a].spec.asphalt.fatigue;
-          const double log_ref = std::log(fat.strain_ref_microstrain), log_floor = std::log(set.strain_floor_microstrain);
-          const auto le = brackets.log_strain(fatigue_station[fatigue_from[a]], g).max(log_floor);
-          x = -fat.beta * (le - log_ref);
+          const auto le = brackets.log_strain(fatigue_station[fatigue_from[a]], g).max(log_strain_floor);
+          x = -layers[a].spec.asphalt.fatigue.beta * (le - log_fatigue_ref[a]);
           t.fatigue[a] = weighted_sum(g, exp_of(x));
           t.fatigue_critical[a] = std::exp(largest(g, le));
         }
         // Asphalt rutting (MEPDG, strain hardening): ε_p^(1/k) is additive over loads, so the
         // loads are equivalent repetitions at the reference strain.
         for (std::size_t j = 0; j < sublayers.size(); ++j) {
-          const auto& sl = sublayers[j];
-          const double inv_k = 1.0 / materials::mepdg_asphalt_exponent(*layers[sl.layer].asphalt_rutting);
-          const double log_ref = std::log(kRutReferenceStrain * 1e6);
-          const auto le = brackets.log_strain(sl.station, g);
-          x = inv_k * (le - log_ref);
+          const auto le = brackets.log_strain(sublayers[j].station, g);
+          x = rut_inv_k[j] * (le - log_rut_ref);
           t.rut[j] = weighted_sum(g, (le > -inf).select(exp_of(x), 0.0));
         }
         // Unbound rutting: the repetition-weighted resilient strains.

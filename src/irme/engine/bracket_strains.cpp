@@ -81,45 +81,43 @@ void BracketStrains::prepare(const std::vector<std::vector<double>>& solved, con
 void BracketStrains::update_group(std::size_t g) {
   const std::size_t R = refs_.size(), S = stations_;
   const auto& solved = *solved_;
-  {
-    const std::size_t M = width_[g];
-    // The reference log strains, the stations side by side (0 where a strain is not positive:
-    // those outputs are redone below); the logs at once (core/fast_math).
-    Eigen::MatrixXd& L = L_[g];
-    L.resize(static_cast<Eigen::Index>(R), static_cast<Eigen::Index>(S * M));
-    for (std::size_t s = 0; s < S; ++s) {
-      Block& blk = blocks_[s * groups_ + g];
-      blk.linear.clear();
-      for (std::size_t c = 0; c < M; ++c) {
-        bool positive = true;
-        for (std::size_t r = 0; r < R; ++r) {
-          const double e = solved[r][blk.offset + c];
-          positive = positive && e > 0.0;
-          L(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(s * M + c)) = e > 0.0 ? e : 1.0;
-        }
-        if (!positive) blk.linear.push_back(c);
+  const std::size_t M = width_[g];
+  // The reference log strains, the stations side by side (0 where a strain is not positive:
+  // those outputs are redone below); the logs at once (core/fast_math).
+  Eigen::MatrixXd& L = L_[g];
+  L.resize(static_cast<Eigen::Index>(R), static_cast<Eigen::Index>(S * M));
+  for (std::size_t s = 0; s < S; ++s) {
+    Block& blk = blocks_[s * groups_ + g];
+    blk.linear.clear();
+    for (std::size_t c = 0; c < M; ++c) {
+      bool positive = true;
+      for (std::size_t r = 0; r < R; ++r) {
+        const double e = solved[r][blk.offset + c];
+        positive = positive && e > 0.0;
+        L(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(s * M + c)) = e > 0.0 ? e : 1.0;
       }
+      if (!positive) blk.linear.push_back(c);
     }
-    log_in_place(L.data(), static_cast<std::size_t>(L.size()));
-    // A bracket at a reference load has a unit row of weights: its row is that reference's, exactly.
-    Eigen::ArrayXXd& out = log_[g];
-    out.resize(weights_[g].rows(), L.cols());
-    out.matrix().noalias() = weights_[g].lazyProduct(L);  // coefficient-based: the inner dimension is R (a few)
-    const auto& exact = exact_[g];
-    for (std::size_t s = 0; s < S; ++s) {
-      const Block& blk = blocks_[s * groups_ + g];
-      for (const std::size_t c : blk.linear) {
-        const auto ci = static_cast<Eigen::Index>(s * M + c);
-        for (std::size_t b = 0; b < exact.size(); ++b) {
-          const auto bi = static_cast<Eigen::Index>(b);
-          double e = 0.0;
-          if (exact[b] >= 0) {
-            e = solved[static_cast<std::size_t>(exact[b])][blk.offset + c];
-          } else {
-            for (std::size_t r = 0; r < R; ++r) e += weights_[g](bi, static_cast<Eigen::Index>(r)) * solved[r][blk.offset + c];
-          }
-          out(bi, ci) = e > 0.0 ? std::log(e) : -kInf;
+  }
+  log_in_place(L.data(), static_cast<std::size_t>(L.size()));
+  // A bracket at a reference load has a unit row of weights: its row is that reference's, exactly.
+  Eigen::ArrayXXd& out = log_[g];
+  out.resize(weights_[g].rows(), L.cols());
+  out.matrix().noalias() = weights_[g].lazyProduct(L);  // coefficient-based: the inner dimension is R (a few)
+  const auto& exact = exact_[g];
+  for (std::size_t s = 0; s < S; ++s) {
+    const Block& blk = blocks_[s * groups_ + g];
+    for (const std::size_t c : blk.linear) {
+      const auto ci = static_cast<Eigen::Index>(s * M + c);
+      for (std::size_t b = 0; b < exact.size(); ++b) {
+        const auto bi = static_cast<Eigen::Index>(b);
+        double e = 0.0;
+        if (exact[b] >= 0) {
+          e = solved[static_cast<std::size_t>(exact[b])][blk.offset + c];
+        } else {
+          for (std::size_t r = 0; r < R; ++r) e += weights_[g](bi, static_cast<Eigen::Index>(r)) * solved[r][blk.offset + c];
         }
+        out(bi, ci) = e > 0.0 ? std::log(e) : -kInf;
       }
     }
   }

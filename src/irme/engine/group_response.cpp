@@ -27,7 +27,8 @@ struct Plan {
   std::vector<response::EvaluationPoint> points;
   std::vector<FarPoint> far;  // sources points.size() + k
   std::vector<std::pair<std::size_t, double>> far_nodes;  // the far points' (axis point, weight)
-  std::vector<std::vector<std::tuple<std::size_t, bool, bool>>> terms;  // (source, mirror x, mirror y)
+  std::vector<GroupResponder::Term> terms;  // every output's terms, output by output
+  std::vector<std::size_t> term_begin{0};   // per output (and one past the last): its first term
   std::vector<std::size_t> group_offset;
   std::size_t size = 0;
   std::vector<std::size_t> point_begin, far_begin;  // per station, and one past the last
@@ -159,12 +160,11 @@ Plan make_plan(const std::vector<StrainStation>& stations, const std::vector<Gro
   plan.point_begin.push_back(plan.points.size());
   plan.far_begin.push_back(plan.far.size());
   for (std::size_t i = 0; i < terms.size(); ++i) {
-    std::vector<std::tuple<std::size_t, bool, bool>> t;
     for (const auto& [k, mx, my] : terms[i]) {
       const std::size_t src = source[term_station[i]][k];
-      t.push_back({src >= kFar ? plan.points.size() + (src - kFar) : src, mx, my});
+      plan.terms.push_back({static_cast<std::uint32_t>(src >= kFar ? plan.points.size() + (src - kFar) : src), mx, my});
     }
-    plan.terms.push_back(std::move(t));
+    plan.term_begin.push_back(plan.terms.size());
   }
   return plan;
 }
@@ -185,11 +185,8 @@ GroupResponder::GroupResponder(const response::Structure& layout, std::vector<St
   far_begin_ = std::move(plan.far_begin);
   group_offset_ = std::move(plan.group_offset);
   size_ = plan.size;
-  term_begin_.push_back(0);
-  for (std::size_t i = 0; i < plan.terms.size(); ++i) {
-    for (const auto& [pt, mx, my] : plan.terms[i]) terms_.push_back({static_cast<std::uint32_t>(pt), mx, my});
-    term_begin_.push_back(terms_.size());
-  }
+  terms_ = std::move(plan.terms);
+  term_begin_ = std::move(plan.term_begin);
   // The work of each station in stations(): its points' integrals, and its outputs' sums (with a
   // 3×3 eigenvalue problem, weighed as 50 products, for the largest principal strain).
   work_before_.assign(1, 0.0);
@@ -197,8 +194,8 @@ GroupResponder::GroupResponder(const response::Structure& layout, std::vector<St
     double w = 0.0;
     for (std::size_t p = point_begin_[st]; p < point_begin_[st + 1]; ++p) w += double(model_->evaluation_work(p));
     const bool principal = stations_[st].component == StrainComponent::max_principal;
-    const std::size_t last = st + 1 < stations_.size() ? group_offset_[(st + 1) * groups_.size()] : size_;
-    for (std::size_t i = group_offset_[st * groups_.size()]; i < last; ++i)
+    const auto [first, last] = outputs_of(st);
+    for (std::size_t i = first; i < last; ++i)
       w += double(term_begin_[i + 1] - term_begin_[i]) * (principal ? 6.0 : 1.0) + (principal ? 50.0 : 0.0);
     work_before_.push_back(work_before_.back() + w);
   }
@@ -265,7 +262,7 @@ void GroupResponder::stations(std::size_t part, std::size_t parts, std::vector<d
   for (std::size_t st = s0; st < s1; ++st) {
     const bool principal = stations_[st].component == StrainComponent::max_principal;
     for (std::size_t g = 0; g < groups_.size(); ++g) {
-      const std::size_t n = offsets_.size() * groups_[g].application_x_m.size();
+      const std::size_t n = block_size(g);
       const std::size_t first = group_offset_[st * groups_.size() + g];
       if (!principal) {  // the vertical compressive strain needs ε_zz only
         for (std::size_t i = first; i < first + n; ++i) {
@@ -294,8 +291,7 @@ void GroupResponder::stations(std::size_t part, std::size_t parts, std::vector<d
       }
     }
     if (principal) {
-      const std::size_t first = group_offset_[st * groups_.size()];
-      const std::size_t last = st + 1 < stations_.size() ? group_offset_[(st + 1) * groups_.size()] : size_;
+      const auto [first, last] = outputs_of(st);
       const auto& e = superposed_;
       largest_eigenvalues(e[0].data() + first, e[1].data() + first, e[2].data() + first, e[3].data() + first,
                           e[4].data() + first, e[5].data() + first, out.data() + first, last - first);

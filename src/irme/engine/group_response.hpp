@@ -87,6 +87,12 @@ class GroupResponder {
   std::size_t engine_points() const { return n_points_; }
   std::size_t interpolated_points() const { return far_.size(); }
 
+  // One tyre's term of an output: its source (an engine point, or engine_points() + a far point)
+  // and the reflections that bring the source's position to the tyre's.
+  struct Term {
+    std::uint32_t point = 0;
+    bool mirror_x = false, mirror_y = false;
+  };
   // A far-field position: its strains from the axis points' (weights) at its angle (cos, sin);
   // its (engine point on the x axis, weight) pairs are node_count entries of the responder's
   // far-field nodes from first_node.
@@ -97,10 +103,6 @@ class GroupResponder {
   };
 
  private:
-  struct Term {
-    std::uint32_t point;  // source: engine point, or n_points_ + far point
-    bool mirror_x, mirror_y;
-  };
   std::vector<StrainStation> stations_;
   std::vector<GroupGeometry> groups_;
   std::vector<double> offsets_;
@@ -115,6 +117,10 @@ class GroupResponder {
   std::vector<std::pair<std::size_t, double>> far_nodes_;  // every far point's (axis point, weight), point by point
   std::vector<std::size_t> point_begin_, far_begin_;  // per station (and one past): its engine and far points
   std::vector<double> work_before_;                     // per station (and one past): the stations() work before it
+  // The outputs [first, last) of a station (station-major: every group's block in turn).
+  std::pair<std::size_t, std::size_t> outputs_of(std::size_t station) const {
+    return {group_offset_[station * groups_.size()], station + 1 < stations_.size() ? group_offset_[(station + 1) * groups_.size()] : size_};
+  }
   mutable std::vector<response::PointResponse> responses_;  // scratch of solve() (one object per thread)
   mutable std::vector<response::SymmetricTensor> tensors_;   // scratch: the sources' strains
   mutable std::array<std::vector<double>, 6> superposed_;     // scratch: the outputs' tensors (xx yy zz xy xz yz)

@@ -91,10 +91,7 @@ IRME_LANE_CLONES void largest_eigenvalues(const double* xx, const double* yy, co
     for (std::size_t k = 0; k < m; ++k)
       if (!(s_of[k] >= kNearDouble)) {
         const std::size_t i = i0 + k;
-        const double q = (xx[i] + yy[i] + zz[i]) / 3.0;
-        const double a = xx[i] - q, b = yy[i] - q, d = zz[i] - q;
-        const bool isotropic = !(a * a + b * b + d * d + 2.0 * (xy[i] * xy[i] + xz[i] * xz[i] + yz[i] * yz[i]) > 0.0);
-        out[i] = isotropic ? q : largest_iterative(xx[i], yy[i], zz[i], xy[i], xz[i], yz[i]);
+        out[i] = std::isnan(s_of[k]) ? (xx[i] + yy[i] + zz[i]) / 3.0 : largest_iterative(xx[i], yy[i], zz[i], xy[i], xz[i], yz[i]);
       }
   }
 }

@@ -83,7 +83,7 @@ MonteCarloResult run_monte_carlo(const design::DesignProject& project, const Var
   // then the realisations one per thread: an odd count of runs no longer leaves one thread a
   // whole run behind the other at the end.
   design::DesignRunOptions mean_options = ro;
-  mean_options.threads = resolve_threads(options.threads, 1 << 20);
+  mean_options.threads = options.threads;  // 0: all cores (run_design resolves it)
   design::DesignResult mean = design::run_design(project, mean_options);
   auto runs = parallel_map(n, options.threads, [&](std::size_t i) {
     Run run;
