@@ -9,11 +9,12 @@ irme_module(io DEPS irme::core)
 irme_module(report DEPS irme::core irme::io)
 target_compile_definitions(irme_report PRIVATE IRME_VERSION="${PROJECT_VERSION}")
 irme_module(response DEPS irme::core irme::io irme::materials Eigen3::Eigen)
-# The files of vector lanes (core/lanes.hpp: the response engine, fast_math, largest_eigenvalue): their helpers
+# The files of vector lanes (core/lanes.hpp: the response engine, fast_math, largest_eigenvalue,
+# bracket_strains): their helpers
 # pass vectors of doubles by value, inlined within the file, so GCC's note that this ABI differs
 # with and without AVX does not apply; no multiply-add is fused (-ffp-contract=off), so that
 # their AVX-512 clones (which have FMA) round as the scalar code does.
-set_source_files_properties(response/kernel.cpp response/layered_elastic.cpp core/fast_math.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-ffp-contract=off")
+set_source_files_properties(response/kernel.cpp response/layered_elastic.cpp core/fast_math.cpp engine/bracket_strains.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-ffp-contract=off")
 # Its square roots only ever see arguments >= 0: without errno they vectorise.
 set_source_files_properties(engine/largest_eigenvalue.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-ffp-contract=off;-fno-math-errno")
 irme_module(materials DEPS irme::core irme::io)

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "irme/core/fast_math.hpp"
+#include "irme/core/lanes.hpp"
 
 namespace irme::engine {
 
@@ -25,6 +26,24 @@ std::vector<double> lagrange(const std::vector<double>& x, double t) {
 
 void check_load(double F, const char* what) {
   if (!(F > 0.0) || !std::isfinite(F)) throw std::invalid_argument(std::string(what) + " must be positive and finite");
+}
+
+// out[c·B + b] = Σ_r W[r·B + b]·L[c·R + r] for the C columns of L (R × C) and the B rows of W
+// (B × R), both column-major: every output is (((W0·L0 + W1·L1) + W2·L2) + …), the order of the
+// scalar sum (no multiply-add fused: -ffp-contract=off), vectorised over b.
+IRME_LANE_CLONES void interpolate_columns(const double* W, std::size_t B, std::size_t R, const double* L, std::size_t C,
+                                          double* out) {
+  for (std::size_t c = 0; c < C; ++c) {
+    const double* l = L + c * R;
+    double* o = out + c * B;
+    const double l0 = l[0];
+    for (std::size_t b = 0; b < B; ++b) o[b] = W[b] * l0;
+    for (std::size_t r = 1; r < R; ++r) {
+      const double lr = l[r];
+      const double* w = W + r * B;
+      for (std::size_t b = 0; b < B; ++b) o[b] += w[b] * lr;
+    }
+  }
 }
 
 }  // namespace
@@ -86,39 +105,39 @@ void BracketStrains::update_group(std::size_t g) {
   // those outputs are redone below); the logs at once (core/fast_math).
   Eigen::MatrixXd& L = L_[g];
   L.resize(static_cast<Eigen::Index>(R), static_cast<Eigen::Index>(S * M));
+  double* Ld = L.data();
   for (std::size_t s = 0; s < S; ++s) {
     Block& blk = blocks_[s * groups_ + g];
     blk.linear.clear();
     for (std::size_t c = 0; c < M; ++c) {
       bool positive = true;
+      double* col = Ld + (s * M + c) * R;
       for (std::size_t r = 0; r < R; ++r) {
         const double e = solved[r][blk.offset + c];
         positive = positive && e > 0.0;
-        L(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(s * M + c)) = e > 0.0 ? e : 1.0;
+        col[r] = e > 0.0 ? e : 1.0;
       }
       if (!positive) blk.linear.push_back(c);
     }
   }
-  log_in_place(L.data(), static_cast<std::size_t>(L.size()));
+  log_in_place(Ld, static_cast<std::size_t>(L.size()));
+  // Where a reference strain is not positive the strains themselves are interpolated: their
+  // columns of L hold the strains, and their products are turned to logs below.
+  for (std::size_t s = 0; s < S; ++s) {
+    const Block& blk = blocks_[s * groups_ + g];
+    for (const std::size_t c : blk.linear)
+      for (std::size_t r = 0; r < R; ++r) Ld[(s * M + c) * R + r] = solved[r][blk.offset + c];
+  }
   // A bracket at a reference load has a unit row of weights: its row is that reference's, exactly.
   Eigen::ArrayXXd& out = log_[g];
+  const auto B = static_cast<std::size_t>(weights_[g].rows());
   out.resize(weights_[g].rows(), L.cols());
-  out.matrix().noalias() = weights_[g].lazyProduct(L);  // coefficient-based: the inner dimension is R (a few)
-  const auto& exact = exact_[g];
+  interpolate_columns(weights_[g].data(), B, R, Ld, S * M, out.data());
   for (std::size_t s = 0; s < S; ++s) {
     const Block& blk = blocks_[s * groups_ + g];
     for (const std::size_t c : blk.linear) {
-      const auto ci = static_cast<Eigen::Index>(s * M + c);
-      for (std::size_t b = 0; b < exact.size(); ++b) {
-        const auto bi = static_cast<Eigen::Index>(b);
-        double e = 0.0;
-        if (exact[b] >= 0) {
-          e = solved[static_cast<std::size_t>(exact[b])][blk.offset + c];
-        } else {
-          for (std::size_t r = 0; r < R; ++r) e += weights_[g](bi, static_cast<Eigen::Index>(r)) * solved[r][blk.offset + c];
-        }
-        out(bi, ci) = e > 0.0 ? std::log(e) : -kInf;
-      }
+      double* o = out.data() + (s * M + c) * B;
+      for (std::size_t b = 0; b < B; ++b) o[b] = o[b] > 0.0 ? std::log(o[b]) : -kInf;
     }
   }
 }
