@@ -202,6 +202,49 @@ TEST(DesignThreads, TwoThreadsGiveTheSingleThreadedRunBitForBit) {
   EXPECT_EQ(one.solves, two.solves);
 }
 
+// A Monte Carlo realisation laid out on the mean run's wavenumber grids and Bessel weights
+// (DesignRunOptions::grids) gives its own-grid run's final damage, PWC and rut to 1e-5 relative
+// (the fast-vs-exact bound is 500 times wider), on structures thicker, thinner, stiffer and
+// softer than the mean; the weights come from the cache, and the run is the same to the last
+// bit on 1 and 2 threads.
+TEST(DesignNumerics, SharedGridsMoveARealisationByLessThan1e5) {
+  const DesignProject mean = example_first_years(2.0);
+  irme::design::DesignRunOptions o;
+  o.temperatures = irme::design::precompute_temperatures(mean);
+  irme::design::DesignRunOptions shared = o;
+  shared.grids = std::make_shared<irme::design::SharedGrids>();
+  ASSERT_TRUE(irme::design::run_design(mean, shared).usable);
+  ASSERT_FALSE(shared.grids->reference_depth_m.empty());
+  const std::size_t filled = shared.grids->weights->size();
+  for (const double f : {0.8, 1.25}) {
+    DesignProject p = mean;
+    p.layers[0].spec.thickness_m *= f;
+    p.layers[1].spec.thickness_m *= 2.0 - f;
+    p.layers[2].spec.thickness_m *= f;
+    p.layers[0].modulus_factor *= f;
+    p.layers[1].modulus_factor *= f;
+    p.layers[4].spec.unbound.E0_Pa /= f;
+    const auto own = irme::design::run_design(p, o);
+    const std::size_t hits = shared.grids->weights->hits();
+    const auto on_shared = irme::design::run_design(p, shared);
+    ASSERT_TRUE(own.usable && on_shared.usable);
+    EXPECT_GT(shared.grids->weights->hits(), hits) << f;
+    const auto& a = on_shared.increments.back();
+    const auto& b = own.increments.back();
+    std::printf("shared vs own grids (factor %.2f): damage %.2e %.2e, PWC %.2e, rut %.2e\n", f, rel(a.damage[0], b.damage[0]),
+                rel(a.damage[1], b.damage[1]), rel(a.pwc_percent, b.pwc_percent), rel(a.rut_total_m, b.rut_total_m));
+    for (std::size_t k = 0; k < 2; ++k) EXPECT_LT(rel(a.damage[k], b.damage[k]), 1e-5) << f << " layer " << k;
+    EXPECT_LT(rel(a.pwc_percent, b.pwc_percent), 1e-5) << f;
+    EXPECT_LT(rel(a.rut_total_m, b.rut_total_m), 1e-5) << f;
+    irme::design::DesignRunOptions two = shared;
+    two.threads = 2;
+    const auto on_two = irme::design::run_design(p, two);
+    EXPECT_EQ(on_two.increments.back().damage, a.damage) << f;
+    EXPECT_EQ(on_two.increments.back().rut_m, a.rut_m) << f;
+  }
+  EXPECT_GT(filled, 0u);
+}
+
 // The design's solves use 8 kernel nodes per wavenumber panel (response::SolverOptions::
 // kernel_order); the response engine's default 12 gives the same final damage, PWC and rut to
 // 1e-5 relative on the example's first 2 years (the fast-vs-exact bound above is 250 times wider).

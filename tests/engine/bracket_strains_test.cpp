@@ -22,7 +22,9 @@ engine::GroupResponder layout() {
   engine::GroupGeometry single{{{0.0, 0.0}}, {0.0}};
   const std::vector<engine::StrainStation> stations = {{0.15, 1, engine::StrainComponent::max_principal},
                                                        {0.3, 2, engine::StrainComponent::vertical_compression}};
-  return engine::GroupResponder(s, stations, {tandem, single}, {-0.1, 0.0, 0.1}, 20e3, 700e3, 8);
+  response::SolverOptions o;
+  o.kernel_order = 8;
+  return engine::GroupResponder(s, stations, {tandem, single}, {-0.1, 0.0, 0.1}, 20e3, 700e3, o);
 }
 
 TEST(BracketStrains, InterpolationIsExactForPolynomialsInLogLoadAndTheLinearBranch) {

@@ -80,8 +80,8 @@ TEST(GroupResponder, FarFieldInterpolationMatchesDirectEvaluation) {
   stations.push_back({0.147, 2, engine::StrainComponent::max_principal});
   stations.push_back({0.284, 3, engine::StrainComponent::vertical_compression});
   stations.push_back({0.636, 5, engine::StrainComponent::vertical_compression});
-  const engine::GroupResponder fast(s, stations, groups, offsets, F, p, 12, true);
-  const engine::GroupResponder direct(s, stations, groups, offsets, F, p, 12, false);
+  const engine::GroupResponder fast(s, stations, groups, offsets, F, p, {}, true);
+  const engine::GroupResponder direct(s, stations, groups, offsets, F, p, {}, false);
   EXPECT_GT(fast.interpolated_points(), 0u);
   EXPECT_EQ(direct.interpolated_points(), 0u);
   EXPECT_LT(fast.engine_points() + 5 * stations.size(), direct.engine_points());  // fewer solves of positions

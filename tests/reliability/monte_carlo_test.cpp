@@ -3,6 +3,7 @@
 // own ages at failure.
 #include <cmath>
 #include <map>
+#include <memory>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -61,12 +62,20 @@ TEST(MonteCarlo, StatisticsAgreeWithTheRealisations) {
   ASSERT_TRUE(r.usable) << r.message;
   const auto& rep = r.report;
   ASSERT_EQ(rep.outcomes.size(), 8u);
-  // Each realisation rerun on its own gives the same outcome (nothing depends on the others).
+  // Each realisation rerun on its own, on the mean run's grids, gives the same outcome (nothing
+  // depends on the other realisations); on its own grids, the same to 1e-5.
+  irme::design::DesignRunOptions mean_grids;
+  mean_grids.grids = std::make_shared<irme::design::SharedGrids>();
+  ASSERT_TRUE(irme::design::run_design(rp.design, mean_grids).usable);
   for (std::size_t i : {0u, 5u}) {
     const auto pi = rl::realisation_project(rp.design, rl::sample_realisation(*rp.variability, {0.11, 0.3, INFINITY}, 3, i));
-    const auto alone = rl::outcome_of(irme::design::run_design(pi));
+    const auto alone = rl::outcome_of(irme::design::run_design(pi, mean_grids));
     EXPECT_EQ(alone.pwc_percent, rep.outcomes[i].pwc_percent) << i;
     EXPECT_EQ(alone.life_cracking_years, rep.outcomes[i].life_cracking_years) << i;
+    const auto own = rl::outcome_of(irme::design::run_design(pi));
+    ASSERT_EQ(own.pwc_percent.size(), alone.pwc_percent.size());
+    for (std::size_t k = 0; k < own.pwc_percent.size(); ++k)
+      EXPECT_NEAR(own.pwc_percent[k], alone.pwc_percent[k], 1e-5 * std::fabs(own.pwc_percent[k])) << i << " " << k;
   }
   // The failure fraction at each increment is the share of realisations whose PWC or rut
   // reached its limit by then.

@@ -36,6 +36,7 @@
 #include "irme/materials/cracking.hpp"
 #include "irme/materials/rutting.hpp"
 #include "irme/materials/seasonal.hpp"
+#include "irme/response/radial_weight_cache.hpp"
 #include "irme/simulate/project.hpp"
 #include "irme/traffic/traffic.hpp"
 
@@ -157,6 +158,19 @@ DesignProject parse_design_project(const json& document, const std::filesystem::
 std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const DesignProject& project,
                                                                           const climate::SolverOptions& climate_options = {});
 
+// The wavenumber grids and Bessel weights shared by the runs of one Monte Carlo design
+// (run_monte_carlo sets it up; docs/reliability.md "Speed"). A run that finds reference_depth_m
+// empty records its responders' grid depths (one per reference load); later runs lay their
+// grids out on those depths wherever they resolve their own structures
+// (response::SolverOptions::reference_depth_m) and look the Bessel weights up in `weights`. A
+// later run's outputs then depend on the first run's structure within the grid's quadrature error
+// (measured: below 1e-6 relative), not on the order or threads of the later runs, which must only
+// start once the first has finished.
+struct SharedGrids {
+  std::vector<double> reference_depth_m;
+  std::shared_ptr<response::RadialWeightCache> weights = std::make_shared<response::RadialWeightCache>();
+};
+
 struct DesignRunOptions {
   bool exact = false;  // overrides project.numerics.exact when true
   // Called after each committed increment with (increments done, total).
@@ -166,6 +180,7 @@ struct DesignRunOptions {
   // included; 0 = the hardware's count, and never more than it. The outputs do not depend on it.
   // Monte Carlo and batch runs use 1 per run and spread their runs over threads instead.
   unsigned threads = 1;
+  std::shared_ptr<SharedGrids> grids;  // null: the run's own grids and weights
 };
 
 // One increment (the state at its end), a row of distress.csv.

@@ -611,15 +611,23 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
           layout[r] = structure_of(El, k);
         }
         responders.resize(R);
+        SharedGrids* shared = options.grids.get();
+        const bool given = shared && shared->reference_depth_m.size() == R;
         try {
           team.run(R, [&](std::size_t r) {
+            response::SolverOptions so;
+            so.kernel_order = p.numerics.kernel_order;
+            if (shared) so.radial_weight_cache = shared->weights;
+            if (given) so.reference_depth_m = shared->reference_depth_m[r];
             responders[r] = std::make_unique<engine::GroupResponder>(layout[r], stations, geometry, offsets, refs[r],
-                                                                     tr.geometry.tyre_pressure_Pa, p.numerics.kernel_order);
+                                                                     tr.geometry.tyre_pressure_Pa, so);
           });
         } catch (const InputError& e) {
           responders.clear();
           throw InputError(e.where(), std::string("in the strain model of the design run, computed from the project: ") + e.message());
         }
+        if (shared && shared->reference_depth_m.empty())
+          for (const auto& g : responders) shared->reference_depth_m.push_back(g->reference_depth_m());
       }
       try {
         // Whole solves on the threads, as many as divide evenly among them; each of the others

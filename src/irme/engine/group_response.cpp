@@ -13,9 +13,7 @@ namespace irme::engine {
 namespace {
 
 response::ResponseModel make_model(const response::Structure& layout, double F, double p,
-                                   const std::vector<response::EvaluationPoint>& pts, int kernel_order) {
-  response::SolverOptions o;
-  o.kernel_order = kernel_order;
+                                   const std::vector<response::EvaluationPoint>& pts, response::SolverOptions o) {
   o.principal_values = false;  // the groups' superposed tensors are solved below
   o.displacements = false;     // strains only
   return response::ResponseModel(layout, {response::CircularLoad::from_force_pressure(0.0, 0.0, F, p)}, pts, o);
@@ -173,11 +171,11 @@ Plan make_plan(const std::vector<StrainStation>& stations, const std::vector<Gro
 
 GroupResponder::GroupResponder(const response::Structure& layout, std::vector<StrainStation> stations,
                                std::vector<GroupGeometry> groups, std::vector<double> offsets, double F, double p,
-                               int kernel_order, bool interpolate_far_field)
+                               const response::SolverOptions& options, bool interpolate_far_field)
     : stations_(std::move(stations)), groups_(std::move(groups)), offsets_(std::move(offsets)), tyre_load_N_(F) {
   const double a = response::CircularLoad::from_force_pressure(0.0, 0.0, F, p).radius_m;
   Plan plan = make_plan(stations_, groups_, offsets_, a, interpolate_far_field);
-  model_ = std::make_unique<response::ResponseModel>(make_model(layout, F, p, plan.points, kernel_order));
+  model_ = std::make_unique<response::ResponseModel>(make_model(layout, F, p, plan.points, options));
   n_points_ = plan.points.size();
   far_ = std::move(plan.far);
   far_nodes_ = std::move(plan.far_nodes);

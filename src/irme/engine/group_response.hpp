@@ -55,12 +55,13 @@ struct GroupGeometry {
 
 class GroupResponder {
  public:
-  // `layout` fixes the thicknesses (and the initial wavenumber grid); `kernel_order` is
-  // response::SolverOptions::kernel_order (12 or 8); `interpolate_far_field` false evaluates every
-  // position directly. Throws InputError as the response engine does.
+  // `layout` fixes the thicknesses (and the initial wavenumber grid); `options` are the response
+  // engine's (kernel_order, the grid's reference depth, a shared radial weight cache, ...; the
+  // engine's principal values and displacements are not computed); `interpolate_far_field` false
+  // evaluates every position directly. Throws InputError as the response engine does.
   GroupResponder(const response::Structure& layout, std::vector<StrainStation> stations, std::vector<GroupGeometry> groups,
-                 std::vector<double> lateral_offsets_m, double tyre_load_N, double tyre_pressure_Pa, int kernel_order = 12,
-                 bool interpolate_far_field = true);
+                 std::vector<double> lateral_offsets_m, double tyre_load_N, double tyre_pressure_Pa,
+                 const response::SolverOptions& options = {}, bool interpolate_far_field = true);
 
   // Solves `s` and fills out[index(station, group, wander, application)] in microstrain. Not
   // thread-safe for concurrent calls on one object (scratch buffers); use one object per thread.
@@ -82,6 +83,8 @@ class GroupResponder {
   // Outputs of one station and group: wander positions × applications, from index(s, g, 0, 0).
   std::size_t block_size(std::size_t group) const { return offsets_.size() * groups_[group].application_x_m.size(); }
   double tyre_load_N() const { return tyre_load_N_; }
+  // The reference depth of the response model's wavenumber grid, m (SolverOptions::reference_depth_m).
+  double reference_depth_m() const { return model_->reference_depth_m(); }
   // Positions evaluated by the response engine (the far field's axis points included) and
   // positions interpolated.
   std::size_t engine_points() const { return n_points_; }

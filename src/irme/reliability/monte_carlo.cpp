@@ -71,6 +71,7 @@ MonteCarloResult run_monte_carlo(const design::DesignProject& project, const Var
   const auto temperatures = design::precompute_temperatures(project);
   design::DesignRunOptions ro;
   ro.temperatures = temperatures;
+  ro.grids = std::make_shared<design::SharedGrids>();  // the mean run's grids, the weights of all runs
   std::vector<double> mean_h;
   for (const auto& L : project.layers) mean_h.push_back(L.spec.thickness_m);
   const auto n = static_cast<std::size_t>(options.realisations);

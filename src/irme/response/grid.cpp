@@ -135,87 +135,99 @@ double radial_weight_nodes(const std::vector<Panel>& panels, const std::vector<c
   return nodes;
 }
 
-RadialWeights radial_weights(const std::vector<Panel>& panels, const std::vector<char>& use, double a,
-                             double r, int order) {
+void panel_radial_weights(const Panel& panel, double a, double r, int order, double* out) {
   const int n = order;
-  RadialWeights W;
-  for (auto* v : {&W.w0m, &W.w1m, &W.w0, &W.w1, &W.w2}) v->assign(panels.size() * static_cast<std::size_t>(n), 0.0);
   const auto& fx = gauss_nodes(kFineOrder);
   const auto& fw = gauss_weights(kFineOrder);
   const auto& T = legendre_transform(n);
+  const double lo = panel.lo, hi = panel.hi;
+  const int pieces = std::max(1, static_cast<int>(std::ceil((hi - lo) * (r + a) / kTheta)));
+  const double width = (hi - lo) / pieces;
+  std::array<double, kKernelOrder> M0m{}, M1m{}, M0{}, M1{}, M2{};
+  constexpr int nf = kFineOrder;
+  for (int s = 0; s < pieces; ++s) {
+    const double half = 0.5 * width, mid = lo + (s + 0.5) * width;
+    // Bessel factors at the piece's nodes, then their Legendre moments (loops over the nodes
+    // innermost so that they vectorise).
+    alignas(32) double b0[nf], b1[nf], b2[nf], b0m[nf], b1m[nf], t[nf], P0[nf], P1[nf];
+    for (int g = 0; g < nf; ++g) {
+      const double m = mid + half * fx[g];
+      double j0a, j1a;
+      bessel_j01(m * a, j0a, j1a);
+      const double f = half * fw[g] * j1a;
+      double j0 = 1.0, j1 = 0.0, j2 = 0.0;
+      if (r > 0.0) {
+        const double x = m * r;
+        bessel_j01(x, j0, j1);
+        j2 = bessel_j2(x, j0, j1);
+      }
+      b0[g] = f * j0;
+      b1[g] = f * j1;
+      b2[g] = f * j2;
+      b0m[g] = b0[g] / m;
+      b1m[g] = b1[g] / m;
+      t[g] = (2.0 * m - lo - hi) / (hi - lo);
+      P0[g] = 1.0;
+      P1[g] = t[g];
+    }
+    for (int kk = 0; kk < n; ++kk) {
+      const double* P = kk == 0 ? P0 : P1;
+      double s0m = 0, s1m = 0, s0 = 0, s1 = 0, s2 = 0;
+      for (int g = 0; g < nf; ++g) {
+        s0m += b0m[g] * P[g];
+        s1m += b1m[g] * P[g];
+        s0 += b0[g] * P[g];
+        s1 += b1[g] * P[g];
+        s2 += b2[g] * P[g];
+      }
+      M0m[kk] += s0m;
+      M1m[kk] += s1m;
+      M0[kk] += s0;
+      M1[kk] += s1;
+      M2[kk] += s2;
+      if (kk >= 1) {
+        const double c1 = (2.0 * kk + 1.0) / (kk + 1.0), c0 = kk / (kk + 1.0);
+        for (int g = 0; g < nf; ++g) {
+          const double p2 = c1 * t[g] * P1[g] - c0 * P0[g];
+          P0[g] = P1[g];
+          P1[g] = p2;
+        }
+      }
+    }
+  }
+  for (int c = 0; c < n; ++c) {
+    double s0m = 0, s1m = 0, s0 = 0, s1 = 0, s2 = 0;
+    for (int kk = 0; kk < n; ++kk) {
+      s0m += T[kk][c] * M0m[kk];
+      s1m += T[kk][c] * M1m[kk];
+      s0 += T[kk][c] * M0[kk];
+      s1 += T[kk][c] * M1[kk];
+      s2 += T[kk][c] * M2[kk];
+    }
+    out[0 * n + c] = s0m;
+    out[1 * n + c] = s1m;
+    out[2 * n + c] = s0;
+    out[3 * n + c] = s1;
+    out[4 * n + c] = s2;
+  }
+}
+
+void scatter_panel_weights(const double* w, std::size_t panel, int order, RadialWeights& W) {
+  const auto n = static_cast<std::size_t>(order);
+  std::vector<double>* dst[5] = {&W.w0m, &W.w1m, &W.w0, &W.w1, &W.w2};
+  for (std::size_t k = 0; k < 5; ++k)
+    for (std::size_t c = 0; c < n; ++c) (*dst[k])[panel * n + c] = w[k * n + c];
+}
+
+RadialWeights radial_weights(const std::vector<Panel>& panels, const std::vector<char>& use, double a,
+                             double r, int order) {
+  RadialWeights W;
+  for (auto* v : {&W.w0m, &W.w1m, &W.w0, &W.w1, &W.w2}) v->assign(panels.size() * static_cast<std::size_t>(order), 0.0);
+  double w[5 * kKernelOrder];
   for (std::size_t p = 0; p < panels.size(); ++p) {
     if (!use[p]) continue;
-    const double lo = panels[p].lo, hi = panels[p].hi;
-    const int pieces = std::max(1, static_cast<int>(std::ceil((hi - lo) * (r + a) / kTheta)));
-    const double width = (hi - lo) / pieces;
-    std::array<double, kKernelOrder> M0m{}, M1m{}, M0{}, M1{}, M2{};
-    constexpr int nf = kFineOrder;
-    for (int s = 0; s < pieces; ++s) {
-      const double half = 0.5 * width, mid = lo + (s + 0.5) * width;
-      // Bessel factors at the piece's nodes, then their Legendre moments (loops over the nodes
-      // innermost so that they vectorise).
-      alignas(32) double b0[nf], b1[nf], b2[nf], b0m[nf], b1m[nf], t[nf], P0[nf], P1[nf];
-      for (int g = 0; g < nf; ++g) {
-        const double m = mid + half * fx[g];
-        double j0a, j1a;
-        bessel_j01(m * a, j0a, j1a);
-        const double f = half * fw[g] * j1a;
-        double j0 = 1.0, j1 = 0.0, j2 = 0.0;
-        if (r > 0.0) {
-          const double x = m * r;
-          bessel_j01(x, j0, j1);
-          j2 = bessel_j2(x, j0, j1);
-        }
-        b0[g] = f * j0;
-        b1[g] = f * j1;
-        b2[g] = f * j2;
-        b0m[g] = b0[g] / m;
-        b1m[g] = b1[g] / m;
-        t[g] = (2.0 * m - lo - hi) / (hi - lo);
-        P0[g] = 1.0;
-        P1[g] = t[g];
-      }
-      for (int kk = 0; kk < n; ++kk) {
-        const double* P = kk == 0 ? P0 : P1;
-        double s0m = 0, s1m = 0, s0 = 0, s1 = 0, s2 = 0;
-        for (int g = 0; g < nf; ++g) {
-          s0m += b0m[g] * P[g];
-          s1m += b1m[g] * P[g];
-          s0 += b0[g] * P[g];
-          s1 += b1[g] * P[g];
-          s2 += b2[g] * P[g];
-        }
-        M0m[kk] += s0m;
-        M1m[kk] += s1m;
-        M0[kk] += s0;
-        M1[kk] += s1;
-        M2[kk] += s2;
-        if (kk >= 1) {
-          const double c1 = (2.0 * kk + 1.0) / (kk + 1.0), c0 = kk / (kk + 1.0);
-          for (int g = 0; g < nf; ++g) {
-            const double p2 = c1 * t[g] * P1[g] - c0 * P0[g];
-            P0[g] = P1[g];
-            P1[g] = p2;
-          }
-        }
-      }
-    }
-    for (int c = 0; c < n; ++c) {
-      double s0m = 0, s1m = 0, s0 = 0, s1 = 0, s2 = 0;
-      for (int kk = 0; kk < n; ++kk) {
-        s0m += T[kk][c] * M0m[kk];
-        s1m += T[kk][c] * M1m[kk];
-        s0 += T[kk][c] * M0[kk];
-        s1 += T[kk][c] * M1[kk];
-        s2 += T[kk][c] * M2[kk];
-      }
-      const std::size_t j = p * static_cast<std::size_t>(n) + static_cast<std::size_t>(c);
-      W.w0m[j] = s0m;
-      W.w1m[j] = s1m;
-      W.w0[j] = s0;
-      W.w1[j] = s1;
-      W.w2[j] = s2;
-    }
+    panel_radial_weights(panels[p], a, r, order, w);
+    scatter_panel_weights(w, p, order, W);
   }
   return W;
 }

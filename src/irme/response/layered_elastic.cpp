@@ -15,6 +15,7 @@
 
 #include "irme/core/error.hpp"
 #include "irme/response/detail/grid.hpp"
+#include "irme/response/detail/radial_weight_cache.hpp"
 #include "irme/response/detail/half_space.hpp"
 #include "irme/response/detail/kernel.hpp"
 #include "irme/core/lanes.hpp"
@@ -360,8 +361,15 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
   // reference depth H0 of the grid depends on the structure and the loads only. A station deeper
   // than H0 has a narrower first panel of its own (KernelGrid::first_exponent), so that e^{-m·z}
   // is resolved; it does not change the panels of the other stations.
+  // A given H0 is taken where it resolves the structure (the re-layout rule of begin()).
+  if (!(o.reference_depth_m >= 0.0) || !std::isfinite(o.reference_depth_m))
+    throw InputError("reference_depth_m", fmt::format("must be >= 0 and finite, got {}", o.reference_depth_m));
   grid_heq = equivalent_depth(s);
   double H0 = 3.0 * grid_heq;
+  if (o.reference_depth_m > 0.0 && grid_heq <= 1.25 * o.reference_depth_m / 3.0) {
+    H0 = o.reference_depth_m;
+    grid_heq = H0 / 3.0;
+  }
   if (!(H0 > 0.0)) H0 = a_min;
   grid = detail::make_kernel_grid(H0);
 
@@ -498,7 +506,7 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
   }
   radial.resize(radial_of.size());
   for (const auto& [key, idx] : radial_of) {
-    radial[idx] = detail::radial_weights(panels, radial_use[idx], key.first, key.second, o.kernel_order);
+    radial[idx] = detail::radial_weights(o.radial_weight_cache.get(), panels, radial_use[idx], key.first, key.second, o.kernel_order);
   }
 
   km = detail::kernel_nodes(panels, o.kernel_order);
@@ -768,6 +776,7 @@ void ResponseModel::evaluate(std::size_t first_point, std::size_t last_point, st
 }
 const std::vector<CircularLoad>& ResponseModel::loads() const { return impl_->loads; }
 const std::vector<EvaluationPoint>& ResponseModel::points() const { return impl_->points; }
+double ResponseModel::reference_depth_m() const { return impl_->grid.H0; }
 
 std::vector<PointResponse> solve(const Structure& structure, const std::vector<CircularLoad>& loads,
                                  const std::vector<EvaluationPoint>& points,

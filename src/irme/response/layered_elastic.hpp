@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 #include "irme/core/error.hpp"
+#include "irme/response/radial_weight_cache.hpp"
 
 namespace irme::response {
 
@@ -120,6 +121,17 @@ struct SolverOptions {
   // are skipped; the stresses and strains are the same to the last bit), for callers that need
   // strains only.
   bool displacements = true;
+  // > 0: the wavenumber grid's reference depth H0 (m) instead of 3× the structure's Odemark
+  // equivalent depth (detail/grid.hpp), so that models of different structures lay out the same
+  // panels (and can share radial_weight_cache). Taken only where it resolves the structure at
+  // least as finely as its own H0 would after the re-layout margin (the structure's equivalent
+  // depth at most 1.25·H0/3, the rule ResponseModel applies to new moduli); otherwise, and at 0,
+  // the structure's own H0. The answers move by the grid's quadrature error (below 1e-6 at
+  // kernel_order 8).
+  double reference_depth_m = 0.0;
+  // Non-null: the Bessel weights are looked up in and added to this cache (thread-safe, shared
+  // between models; radial_weight_cache.hpp). The answers are the same to the last bit.
+  std::shared_ptr<RadialWeightCache> radial_weight_cache;
 };
 
 // Bad input about one evaluation point: where() is "/points/<i>[/field]" (as every InputError)
@@ -180,6 +192,8 @@ class ResponseModel {
 
   const std::vector<CircularLoad>& loads() const;
   const std::vector<EvaluationPoint>& points() const;
+  // The reference depth H0 of the current wavenumber grid, m (SolverOptions::reference_depth_m).
+  double reference_depth_m() const;
 
  private:
   struct Impl;

@@ -82,6 +82,12 @@ struct RadialWeights {
 RadialWeights radial_weights(const std::vector<Panel>& panels, const std::vector<char>& use, double a,
                              double r, int order = kKernelOrder);
 
+// The weights of one panel alone (what radial_weights computes for it, bit for bit): out[k·order
+// + c] for the five factors k in RadialWeights' order (w0m, w1m, w0, w1, w2), 5·order values.
+void panel_radial_weights(const Panel& panel, double a, double r, int order, double* out);
+// Copies those 5·order values into W's arrays at `panel`.
+void scatter_panel_weights(const double* w, std::size_t panel, int order, RadialWeights& W);
+
 // The number of Bessel evaluation nodes radial_weights(panels, use, a, r) uses (a double, so that
 // an impossible request shows as a huge or infinite count rather than overflowing).
 double radial_weight_nodes(const std::vector<Panel>& panels, const std::vector<char>& use, double a,
