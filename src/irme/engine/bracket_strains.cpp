@@ -36,12 +36,21 @@ IRME_LANE_CLONES void interpolate_columns(const double* W, std::size_t B, std::s
   for (std::size_t c = 0; c < C; ++c) {
     const double* l = L + c * R;
     double* o = out + c * B;
-    const double l0 = l[0];
-    for (std::size_t b = 0; b < B; ++b) o[b] = W[b] * l0;
-    for (std::size_t r = 1; r < R; ++r) {
-      const double lr = l[r];
-      const double* w = W + r * B;
-      for (std::size_t b = 0; b < B; ++b) o[b] += w[b] * lr;
+    std::size_t b = 0;
+    for (; b + 8 <= B; b += 8) {  // eight brackets in the lanes, the sum over r in registers
+      v8d w, acc;
+      __builtin_memcpy(&w, W + b, sizeof w);
+      acc = w * l[0];
+      for (std::size_t r = 1; r < R; ++r) {
+        __builtin_memcpy(&w, W + r * B + b, sizeof w);
+        acc += w * l[r];
+      }
+      __builtin_memcpy(o + b, &acc, sizeof acc);
+    }
+    for (; b < B; ++b) {
+      double acc = W[b] * l[0];
+      for (std::size_t r = 1; r < R; ++r) acc += W[r * B + b] * l[r];
+      o[b] = acc;
     }
   }
 }
