@@ -253,6 +253,7 @@ struct ResponseModel::Impl {
   mutable std::vector<double> work;
   mutable std::vector<std::array<double, 4>> integrals;  // per pair: S, T, Σ, D
   mutable std::vector<KernelLayer> klayers;
+  mutable std::vector<std::array<double, 2>> strain_coef;  // per layer of the solve: (1 + ν)/E, ν/E
   mutable std::vector<double> values;  // [(station * 6 + q) * N + node]
   mutable std::vector<std::array<double, 9>> acc;  // per point and side: ux uy uz sxx syy szz sxy sxz syz
 
@@ -554,8 +555,10 @@ void ResponseModel::Impl::begin(const Structure& s, std::vector<PointResponse>& 
   const auto G_of = [](const Layer& L) { return L.modulus_Pa / (2.0 * (1.0 + L.poisson)); };
   const double Gref = G_of(s.layers[0]);
   klayers.resize(n_layers);
+  strain_coef.resize(n_layers);
   for (std::size_t i = 0; i < n_layers; ++i) {
     const Layer& L = s.layers[i];
+    strain_coef[i] = {(1.0 + L.poisson) / L.modulus_Pa, L.poisson / L.modulus_Pa};
     KernelLayer& K = klayers[i];
     K.rho = Gref / G_of(L);
     K.nu = L.poisson;
@@ -671,7 +674,7 @@ void ResponseModel::Impl::evaluate(std::size_t first_point, std::size_t last_poi
     const auto [iS, iT, iSig, iD] = integrals[k];
     const CircularLoad& ld = loads[pr.load];
     const double pa = ld.pressure_Pa * ld.radius_m;
-    double uz = pa * iU / (2.0 * Gref), ur = pa * iV / (2.0 * Gref);
+    double uz = displacements ? pa * iU / (2.0 * Gref) : 0.0, ur = displacements ? pa * iV / (2.0 * Gref) : 0.0;
     double szz = pa * iS, srz = pa * iT, ssum = pa * iSig, sdiff = -pa * iD;
     if (stations[pr.station].surface) {
       const auto c = detail::surface_half_space(s.layers[0].modulus_Pa, nu0, ld.pressure_Pa, ld.radius_m, pr.r);
@@ -718,9 +721,8 @@ void ResponseModel::Impl::evaluate(std::size_t first_point, std::size_t last_poi
     const Station& st = stations[point_station[p][0]];
     R.layer = static_cast<int>(st.layer) + 1;
     R.displacement_m = {a[0], a[1], a[2]};
-    const double E = s.layers[st.layer].modulus_Pa, nu = s.layers[st.layer].poisson;
+    const auto [c1, c0] = strain_coef[st.layer];
     if (points[p].vertical_only) {
-      const double c1 = (1.0 + nu) / E, c0 = nu / E;
       R.stress_Pa = {0.0, 0.0, a[5], 0.0, 0.0, 0.0};
       R.strain = {0.0, 0.0, c1 * a[5] - c0 * (a[3] + a[5]), 0.0, 0.0, 0.0};
       R.principal_stress_Pa = {};
@@ -729,7 +731,6 @@ void ResponseModel::Impl::evaluate(std::size_t first_point, std::size_t last_poi
     }
     R.stress_Pa = {a[3], a[4], a[5], a[6], a[7], a[8]};
     const double tr = a[3] + a[4] + a[5];
-    const double c1 = (1.0 + nu) / E, c0 = nu / E;
     R.strain = {c1 * a[3] - c0 * tr, c1 * a[4] - c0 * tr, c1 * a[5] - c0 * tr, c1 * a[6], c1 * a[7], c1 * a[8]};
     if (options.principal_values) {
       R.principal_stress_Pa = detail::principal_values(R.stress_Pa);
