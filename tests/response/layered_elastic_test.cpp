@@ -20,12 +20,13 @@ bool all_bonded(const r::Structure& s) {
 // Every case within the brief's bounds (1e-6 bonded below the surface, 1e-5 otherwise) with the
 // default 12 kernel nodes per wavenumber panel; within 1e-5 everywhere with the design run's 8
 // (measured worst 6e-6, a strain in the thin-layer case).
-void expect_every_reference_case(int kernel_order) {
+void expect_every_reference_case(int kernel_order, double relative_tolerance = r::SolverOptions{}.relative_tolerance) {
   const json all = load_reference_json();
   ASSERT_GE(all.at("cases").size(), 10u);
   r::SolverOptions o;
   o.kernel_order = kernel_order;
-  std::printf("kernel order %d\n%-28s %12s %12s %12s\n", kernel_order, "case", "displacement", "stress", "strain");
+  o.relative_tolerance = relative_tolerance;
+  std::printf("kernel order %d, relative tolerance %.0e\n%-28s %12s %12s %12s\n", kernel_order, relative_tolerance, "case", "displacement", "stress", "strain");
   for (const auto& c : all.at("cases")) {
     const ReferenceCase rc = to_case(c);
     const auto got = r::solve(rc.structure, rc.loads, rc.points, o);
@@ -48,6 +49,8 @@ void expect_every_reference_case(int kernel_order) {
 
 TEST(LayeredElastic, MatchesEveryReferenceCase) { expect_every_reference_case(12); }
 TEST(LayeredElastic, MatchesEveryReferenceCaseWithEightKernelNodesPerPanel) { expect_every_reference_case(8); }
+// The design's solves: 8 nodes and a relative tolerance of 1e-6 (design/simulation.cpp).
+TEST(LayeredElastic, MatchesEveryReferenceCaseWithTheDesignsSettings) { expect_every_reference_case(8, 1e-6); }
 
 TEST(LayeredElastic, RefusesAKernelOrderOtherThanEightOrTwelve) {
   const ReferenceCase rc = to_case(load_reference_json().at("cases").at(0));

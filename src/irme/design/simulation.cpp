@@ -30,6 +30,11 @@ namespace {
 using simulate::LayerKind;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kRutReferenceStrain = 1e-4;  // reference strain of the equivalent-repetition sums
+// The wavenumber integrals' target accuracy in the design's solves (response::SolverOptions::
+// relative_tolerance; respond and simulate use 1e-8): the cut-off's truncation at 1e-6 moves the
+// example's final values by 7e-10, far below the 8 kernel nodes' 1e-6 (docs/design-simulation.md
+// "Speed"), and saves a panel of wavenumbers at most stations.
+constexpr double kDesignRelativeTolerance = 1e-6;
 
 bool is_asphalt(const DesignLayer& l) { return l.spec.kind == LayerKind::asphalt; }
 
@@ -617,6 +622,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
           team.run(R, [&](std::size_t r) {
             response::SolverOptions so;
             so.kernel_order = p.numerics.kernel_order;
+            so.relative_tolerance = kDesignRelativeTolerance;
             if (shared) so.radial_weight_cache = shared->weights;
             if (given) so.reference_depth_m = shared->reference_depth_m[r];
             responders[r] = std::make_unique<engine::GroupResponder>(layout[r], stations, geometry, offsets, refs[r],
