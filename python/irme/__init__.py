@@ -44,7 +44,7 @@ __version__ = _irme.__version__
 __all__ = [
     "TENSOR_COMPONENTS", "Case", "FatigueModel", "MasterCurve", "Material", "ResponseModel", "Responses",
     "beam_curve", "cycles_to_stiffness_ratio", "html_report", "material_from_dict", "read_material", "respond",
-    "write_report", "fit_master_curve", "fit_fatigue", "simulate", "calibrate", "design", "FitError", "SimulationError",
+    "write_report", "fit_master_curve", "fit_fatigue", "simulate", "calibrate", "design", "reliability", "FitError", "SimulationError",
     "Result", "has_pandas",
 ]
 
@@ -297,7 +297,7 @@ def design(project, *, set=None, directory=None, exact=False, threads=1, as_fram
     ``project``: a design project file path or a dict (docs/design-project.md); ``directory``
     resolves the dict's relative file names; ``set``: overrides as the CLI's --set; ``exact``: the
     brute-force responses (as ``--exact``); ``threads``: threads of the run (as ``--threads``; 0 =
-    all cores; the results do not depend on it). Monte Carlo (a ``variability`` block) runs from the CLI.
+    all cores; the results do not depend on it). Monte Carlo: ``reliability()``.
 
     Returns a Result: usable, message, increments, failures ({"cracking": {limit (PWC %),
     age_years}, "rutting": {limit (m), age_years}}, age None when not reached), distress (distress.csv: one row per increment),
@@ -310,3 +310,34 @@ def design(project, *, set=None, directory=None, exact=False, threads=1, as_fram
     r["distress"] = _frame(r["distress"], as_frame)
     r["periods"] = _frame(r["periods"], as_frame)
     return _check(r, check, SimulationError, "the design run")
+
+
+def reliability(project, *, realisations=None, seed=None, set=None, directory=None, threads=0, as_frame=None,
+                check=True):
+    """Runs a Monte Carlo design (as ``irme design --realisations N --seed S --threads T``) in memory.
+
+    ``project``: a design project file path or a dict with a ``variability`` block
+    (docs/reliability.md); ``realisations`` and ``seed`` default to the block's (60 and 1 unless it
+    says otherwise); ``threads``: 0 = all cores (the results do not depend on it); ``set`` and
+    ``directory`` as for ``design()``.
+
+    Returns a Result: usable, message, realisations, seed, reliability (reliability.csv: per
+    increment the failure fractions p_cracking, p_rutting, p_either and the 10/50/90 % quantiles of
+    PWC and rut), samples (realisations.csv: each realisation's sampled values and ages at failure),
+    distress (the mean project's distress.csv), summary (summary.json with its "reliability"
+    object), files (name -> text, as the CLI writes them). Raises SimulationError if a run
+    stopped on a numerical failure (unless check=False).
+    """
+    def count(name, v):
+        if v is None:
+            return -1
+        if isinstance(v, bool) or not isinstance(v, int) or v < 0:
+            raise ValueError(f"{name}: expected an integer >= 0, got {v!r}")
+        return v
+    if isinstance(threads, bool) or not isinstance(threads, int) or threads < 0:
+        raise ValueError(f"threads: expected an integer >= 0, got {threads!r}")
+    r = Result(_irme._reliability(_project_arg(project), _sets(set), directory, count("realisations", realisations),
+                                  count("seed", seed), threads))
+    for key in ("reliability", "samples", "distress"):
+        r[key] = _frame(r[key], as_frame)
+    return _check(r, check, SimulationError, "the Monte Carlo run")

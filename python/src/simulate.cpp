@@ -8,6 +8,7 @@
 #include "irme/design/design.hpp"
 #include "irme/io/csv.hpp"
 #include "irme/io/json_input.hpp"
+#include "irme/reliability/monte_carlo.hpp"
 #include "irme/simulate/outputs.hpp"
 #include "irme/simulate/project.hpp"
 #include "irme/simulate/run_project.hpp"
@@ -207,6 +208,43 @@ void bind_simulate(py::module_& m) {
           return d;
         },
         py::arg("project"), py::arg("set"), py::arg("directory"), py::arg("exact"), py::arg("threads"));
+  // Monte Carlo (as `irme design --realisations N --seed S`): realisations < 0 and seed < 0 take
+  // the project's variability block's.
+  m.def("_reliability",
+        [](py::object project, const std::vector<std::string>& sets, py::object directory, int realisations,
+           long long seed, unsigned threads) {
+          auto [doc, dir] = project_document(project, sets, directory);
+          const reliability::ReliabilityProject rp = reliability::reliability_project_from(std::move(doc), dir);
+          if (!rp.variability)
+            throw InputError("/variability", "a Monte Carlo run needs the project's \"variability\" block (nothing would vary; docs/reliability.md)");
+          reliability::MonteCarloOptions mo;
+          mo.realisations = realisations >= 0 ? realisations : rp.variability->realisations;
+          mo.seed = seed >= 0 ? static_cast<std::uint64_t>(seed) : rp.variability->seed;
+          mo.threads = threads;
+          reliability::MonteCarloResult r;
+          std::vector<io::OutputFile> files;
+          {
+            py::gil_scoped_release release;
+            r = reliability::run_monte_carlo(rp.design, *rp.variability, mo);
+            files = reliability::monte_carlo_outputs(rp.design, r);
+          }
+          py::dict d;
+          d["usable"] = r.usable;
+          d["message"] = r.message;
+          d["realisations"] = mo.realisations;
+          d["seed"] = mo.seed;
+          for (const auto& f : files) {
+            const std::string name = f.name.string();
+            if (name == "reliability.csv") d["reliability"] = table_to_dict(csv_table(f.content, name));
+            if (name == "realisations.csv") d["samples"] = table_to_dict(csv_table(f.content, name));
+            if (name == "distress.csv") d["distress"] = table_to_dict(csv_table(f.content, name));
+            if (name == "summary.json") d["summary"] = from_json(nlohmann::json::parse(f.content));
+          }
+          d["files"] = files_dict(files);
+          return d;
+        },
+        py::arg("project"), py::arg("set"), py::arg("directory"), py::arg("realisations"), py::arg("seed"),
+        py::arg("threads"));
 }
 
 }  // namespace irme::python

@@ -64,3 +64,37 @@ def test_design_threads_give_the_same_files_and_bad_counts_are_refused():
         assert one.files[name] == two.files[name], name
     with pytest.raises(ValueError, match="threads"):
         irme.design(PROJECT, set=SHORT, threads=-1)
+
+
+MC_PROJECT = REPO / "tests" / "data" / "design-mc" / "project.json"
+MC_SETS = ["/time/design_life_years=2", "/variability/realisations=6", "/traffic/volume/first_year_daily_trucks=4000"]
+
+
+@pytest.fixture(scope="module")
+def cli_mc_run(cli, tmp_path_factory):
+    return cli_outputs(cli, tmp_path_factory, "design", MC_PROJECT, MC_SETS + ["/variability/seed=5"])
+
+
+def test_reliability_equals_the_cli(cli_mc_run):
+    r = irme.reliability(MC_PROJECT, set=MC_SETS, seed=5, threads=2, as_frame=False)
+    assert r.usable and r.realisations == 6 and r.seed == 5
+    # every file the CLI writes but its provenance, byte for byte (a Monte Carlo summary has no run time)
+    for name in ("reliability.csv", "realisations.csv", "summary.json", "reliability.svg", "bands.svg", "distress.csv"):
+        assert r.files[name] == (cli_mc_run / name).read_text(), name
+    rows = list(csv.DictReader(io.StringIO((cli_mc_run / "reliability.csv").read_text())))
+    assert list(r.reliability) == list(rows[0])
+    np.testing.assert_allclose(r.reliability["p_either"], [float(x["p_either"]) for x in rows], rtol=0, atol=0)
+    # the failure fractions are the shares of realisations failed by then (their ages at failure)
+    samples = list(csv.DictReader(io.StringIO((cli_mc_run / "realisations.csv").read_text())))
+    assert len(r.samples["realisation"]) == len(samples) == 6
+    assert r.summary == json.loads((cli_mc_run / "summary.json").read_text())
+
+
+def test_reliability_threads_and_defaults():
+    a = irme.reliability(MC_PROJECT, set=MC_SETS, threads=1, as_frame=False)
+    b = irme.reliability(MC_PROJECT, set=MC_SETS, realisations=6, seed=5, threads=3, as_frame=False)
+    assert a.seed == 5 and a.realisations == 6 and a.files == b.files  # the block's seed and count; any thread count
+    with pytest.raises(ValueError, match="realisations"):
+        irme.reliability(MC_PROJECT, set=MC_SETS, realisations=-2)
+    with pytest.raises(ValueError, match="variability"):
+        irme.reliability(PROJECT, set=SHORT)

@@ -18,17 +18,22 @@ namespace irme::reliability {
 ReliabilityProject read_reliability_project(const std::filesystem::path& path, const std::vector<std::string>& sets) {
   nlohmann::json doc = io::read_json_file(path);
   simulate::apply_overrides(doc, sets);
+  auto dir = path.parent_path();
+  if (dir.empty()) dir = ".";
+  ReliabilityProject p = reliability_project_from(std::move(doc), dir);
+  p.design.input_files.insert(p.design.input_files.begin(), path);
+  return p;
+}
+
+ReliabilityProject reliability_project_from(nlohmann::json doc, const std::filesystem::path& dir) {
   nlohmann::json block;
   const bool has_block = doc.is_object() && doc.contains("variability");
   if (has_block) {
     block = doc["variability"];
     doc.erase("variability");
   }
-  auto dir = path.parent_path();
-  if (dir.empty()) dir = ".";
   ReliabilityProject p;
   p.design = design::parse_design_project(doc, dir);
-  p.design.input_files.insert(p.design.input_files.begin(), path);
   if (has_block) {
     std::vector<std::string> names;
     for (const auto& L : p.design.layers) names.push_back(L.spec.name);

@@ -33,6 +33,8 @@ struct ReliabilityProject {
 // Reads PROJECT.json, applies the --set overrides (they may address /variability/...), takes the
 // "variability" block out (read_variability) and gives the rest to design::parse_design_project().
 ReliabilityProject read_reliability_project(const std::filesystem::path& path, const std::vector<std::string>& sets = {});
+// The same from a document already read and overridden; relative file names against `dir`.
+ReliabilityProject reliability_project_from(nlohmann::json doc, const std::filesystem::path& dir);
 
 // The realisation's project: `mean` with the sample applied.
 design::DesignProject realisation_project(const design::DesignProject& mean, const Sample& s);
