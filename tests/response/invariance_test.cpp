@@ -200,6 +200,38 @@ TEST(Invariance, StrainsOnlyModelGivesTheSameStrainsToTheLastBit) {
   }
 }
 
+// evaluate_strains (the group responder's path) gives solve()'s strains to the last bit, over
+// point ranges in any order, for full and vertical-only points.
+TEST(Invariance, EvaluateStrainsGivesTheSolvesStrainsToTheLastBit) {
+  const ReferenceCase rc = reference("C03_hvs_5layer_dual");
+  auto points = rc.points;
+  for (std::size_t i = 0; i < points.size(); i += 2) points[i].vertical_only = true;
+  r::SolverOptions o;
+  o.displacements = false;
+  o.principal_values = false;
+  const r::ResponseModel model(rc.structure, rc.loads, points, o);
+  r::Structure s = rc.structure;
+  for (double f : {1.0, 0.3}) {
+    s.layers[0].modulus_Pa = rc.structure.layers[0].modulus_Pa * f;
+    const auto a = model.solve(s);
+    std::vector<r::PointResponse> staged;
+    model.begin(s, staged);
+    model.nodes(0, 1);
+    std::vector<r::SymmetricTensor> strains;
+    const std::size_t half = points.size() / 2;
+    model.evaluate_strains(half, points.size(), strains);
+    model.evaluate_strains(0, half, strains);
+    ASSERT_EQ(strains.size(), a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const auto& x = a[i].strain;
+      const auto& y = strains[i];
+      for (auto [u, v] : {std::pair{x.xx, y.xx}, {x.yy, y.yy}, {x.zz, y.zz}, {x.xy, y.xy}, {x.xz, y.xz}, {x.yz, y.yz}})
+        EXPECT_EQ(u, v) << "point " << i << " x" << f;
+      EXPECT_NE(y.zz, 0.0) << i;
+    }
+  }
+}
+
 // Vertical-only points (the design engine's rutting stations) give the full point's vertical
 // stress and strain to rounding, at the surface, in the top layer (split and direct), on
 // interfaces and in the half-space; the other components are zero.

@@ -227,21 +227,20 @@ void GroupResponder::stations(std::size_t part, std::size_t parts, std::vector<d
   };
   const std::size_t s0 = cut(part), s1 = cut(part + 1);
   if (s1 <= s0) return;
-  model_->evaluate(point_begin_[s0], point_begin_[s1], responses_);
   // The strains of every source: the engine's points, then the far field from the points on the
   // axis (ε_rr = ε_xx, ε_θθ = ε_yy, ε_rz = ε_xz there), turned to the position's angle.
-  for (std::size_t i = point_begin_[s0]; i < point_begin_[s1]; ++i) tensors_[i] = responses_[i].strain;
+  model_->evaluate_strains(point_begin_[s0], point_begin_[s1], tensors_);
   for (std::size_t k = far_begin_[s0]; k < far_begin_[s1]; ++k) {
     const FarPoint& f = far_[k];
     double rr = 0.0, tt = 0.0, zz = 0.0, rz = 0.0;
     const auto* nodes = far_nodes_.data();
     const std::size_t q0 = f.first_node, q1 = f.first_node + f.node_count;
     if (f.vertical) {
-      for (std::size_t q = q0; q < q1; ++q) zz += nodes[q].second * responses_[nodes[q].first].strain.zz;
+      for (std::size_t q = q0; q < q1; ++q) zz += nodes[q].second * tensors_[nodes[q].first].zz;
     } else {
       for (std::size_t q = q0; q < q1; ++q) {
         const double w = nodes[q].second;
-        const auto& e = responses_[nodes[q].first].strain;
+        const auto& e = tensors_[nodes[q].first];
         zz += w * e.zz;
         rr += w * e.xx;
         tt += w * e.yy;

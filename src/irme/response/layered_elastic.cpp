@@ -268,6 +268,24 @@ struct ResponseModel::Impl {
   void begin(const Structure& s, std::vector<PointResponse>& out);
   void nodes(std::size_t part, std::size_t parts);
   void evaluate(std::size_t first_point, std::size_t last_point, std::vector<PointResponse>& out);
+  void evaluate_strains(std::size_t first_point, std::size_t last_point, SymmetricTensor* out);
+  // evaluate()'s first stage: the points' integrals summed into acc.
+  void integrate(std::size_t first_point, std::size_t last_point);
+  // A point's summed field (displacements, stresses; between its two stations by λ).
+  std::array<double, 9> field(std::size_t p) const {
+    std::array<double, 9> a = acc[2 * p];
+    if (const double lam = point_lambda[p]; lam > 0.0) {
+      for (int k = 0; k < 9; ++k) a[k] = (1.0 - lam) * a[k] + lam * acc[2 * p + 1][k];
+    }
+    return a;
+  }
+  // The strain of a point from its field, with its layer's (1 + ν)/E and ν/E.
+  SymmetricTensor strain_of(std::size_t p, const std::array<double, 9>& a) const {
+    const auto [c1, c0] = strain_coef[stations[point_station[p][0]].layer];
+    if (points[p].vertical_only) return {0.0, 0.0, c1 * a[5] - c0 * (a[3] + a[5]), 0.0, 0.0, 0.0};
+    const double tr = a[3] + a[4] + a[5];
+    return {c1 * a[3] - c0 * tr, c1 * a[4] - c0 * tr, c1 * a[5] - c0 * tr, c1 * a[6], c1 * a[7], c1 * a[8]};
+  }
   const Structure* structure = nullptr;  // of the solve in stages
 };
 
@@ -610,6 +628,36 @@ void ResponseModel::Impl::nodes(std::size_t part, std::size_t parts) {
 }
 
 void ResponseModel::Impl::evaluate(std::size_t first_point, std::size_t last_point, std::vector<PointResponse>& out) {
+  integrate(first_point, last_point);
+  for (std::size_t p = first_point; p < last_point; ++p) {
+    const std::array<double, 9> a = field(p);
+    PointResponse& R = out[p];
+    R.layer = static_cast<int>(stations[point_station[p][0]].layer) + 1;
+    R.displacement_m = {a[0], a[1], a[2]};
+    R.strain = strain_of(p, a);
+    if (points[p].vertical_only) {
+      R.stress_Pa = {0.0, 0.0, a[5], 0.0, 0.0, 0.0};
+      R.principal_stress_Pa = {};
+      R.principal_strain = {};
+      continue;
+    }
+    R.stress_Pa = {a[3], a[4], a[5], a[6], a[7], a[8]};
+    if (options.principal_values) {
+      R.principal_stress_Pa = detail::principal_values(R.stress_Pa);
+      R.principal_strain = detail::principal_values(R.strain);
+    } else {
+      R.principal_stress_Pa = {};
+      R.principal_strain = {};
+    }
+  }
+}
+
+void ResponseModel::Impl::evaluate_strains(std::size_t first_point, std::size_t last_point, SymmetricTensor* out) {
+  integrate(first_point, last_point);
+  for (std::size_t p = first_point; p < last_point; ++p) out[p] = strain_of(p, field(p));
+}
+
+void ResponseModel::Impl::integrate(std::size_t first_point, std::size_t last_point) {
   const Structure& s = *structure;
   const auto G_of = [](const Layer& L) { return L.modulus_Pa / (2.0 * (1.0 + L.poisson)); };
   const double Gref = G_of(s.layers[0]);
@@ -712,34 +760,6 @@ void ResponseModel::Impl::evaluate(std::size_t first_point, std::size_t last_poi
     a[7] += srz * pr.c;
     a[8] += srz * pr.s;
   }
-  for (std::size_t p = first_point; p < last_point; ++p) {
-    std::array<double, 9> a = acc[2 * p];
-    if (const double lam = point_lambda[p]; lam > 0.0) {
-      for (int k = 0; k < 9; ++k) a[k] = (1.0 - lam) * a[k] + lam * acc[2 * p + 1][k];
-    }
-    PointResponse& R = out[p];
-    const Station& st = stations[point_station[p][0]];
-    R.layer = static_cast<int>(st.layer) + 1;
-    R.displacement_m = {a[0], a[1], a[2]};
-    const auto [c1, c0] = strain_coef[st.layer];
-    if (points[p].vertical_only) {
-      R.stress_Pa = {0.0, 0.0, a[5], 0.0, 0.0, 0.0};
-      R.strain = {0.0, 0.0, c1 * a[5] - c0 * (a[3] + a[5]), 0.0, 0.0, 0.0};
-      R.principal_stress_Pa = {};
-      R.principal_strain = {};
-      continue;
-    }
-    R.stress_Pa = {a[3], a[4], a[5], a[6], a[7], a[8]};
-    const double tr = a[3] + a[4] + a[5];
-    R.strain = {c1 * a[3] - c0 * tr, c1 * a[4] - c0 * tr, c1 * a[5] - c0 * tr, c1 * a[6], c1 * a[7], c1 * a[8]};
-    if (options.principal_values) {
-      R.principal_stress_Pa = detail::principal_values(R.stress_Pa);
-      R.principal_strain = detail::principal_values(R.strain);
-    } else {
-      R.principal_stress_Pa = {};
-      R.principal_strain = {};
-    }
-  }
 }
 
 ResponseModel::ResponseModel(const Structure& structure, std::vector<CircularLoad> loads,
@@ -774,6 +794,10 @@ std::size_t ResponseModel::evaluation_work(std::size_t point) const {
 }
 void ResponseModel::evaluate(std::size_t first_point, std::size_t last_point, std::vector<PointResponse>& out) const {
   impl_->evaluate(first_point, last_point, out);
+}
+void ResponseModel::evaluate_strains(std::size_t first_point, std::size_t last_point, std::vector<SymmetricTensor>& out) const {
+  if (out.size() < impl_->points.size()) out.resize(impl_->points.size());
+  impl_->evaluate_strains(first_point, last_point, out.data());
 }
 const std::vector<CircularLoad>& ResponseModel::loads() const { return impl_->loads; }
 const std::vector<EvaluationPoint>& ResponseModel::points() const { return impl_->points; }
