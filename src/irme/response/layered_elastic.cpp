@@ -247,6 +247,19 @@ struct ResponseModel::Impl {
   };
   std::vector<Pair> pairs;
   std::vector<detail::HalfSpaceCoefficients> half_space_coef;
+  // Each pair's operands for integrate(), laid out by build() (pointers into values and radial).
+  struct PairPlan {
+    const double* v = nullptr;  // the station's values; null when the station does not integrate
+    const double *w0 = nullptr, *w1 = nullptr, *w2 = nullptr;  // the pair's radial weights
+    std::size_t qf = 0, nf = 0, qg = 0, ng = 0;  // the station's node ranges
+    std::size_t acc = 0;                          // 2·point + side
+    double pa = 0.0, c = 1.0, s = 0.0;            // p·a of the load; the pair's direction
+    bool vertical = false;
+    bool with_next = false;  // the next pair is of the same station and kind
+    bool plain = true;       // no surface or half-space term
+  };
+  std::vector<PairPlan> plan;
+  void make_plan();
 
   // Scratch (solve() is const but reuses these; one object per thread).
   mutable std::vector<LayerAmplitudes> all_amps;  // [node * n_layers + layer]
@@ -544,6 +557,34 @@ void ResponseModel::Impl::build(const Structure& s, const SolverOptions& o) {
     }
   }
   values.assign(stations.size() * 6 * N, 0.0);
+  make_plan();
+}
+
+void ResponseModel::Impl::make_plan() {
+  const std::size_t N = km.size();
+  plan.assign(pairs.size(), {});
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const Pair& pr = pairs[k];
+    const Station& st = stations[pr.station];
+    PairPlan& P = plan[k];
+    P.vertical = points[pr.point].vertical_only;
+    P.with_next = k + 1 < pairs.size() && pairs[k + 1].station == pr.station && points[pairs[k + 1].point].vertical_only == P.vertical;
+    P.acc = 2 * pr.point + static_cast<std::size_t>(pr.side);
+    P.pa = loads[pr.load].pressure_Pa * loads[pr.load].radius_m;
+    P.c = pr.c;
+    P.s = pr.s;
+    P.plain = !st.surface && pr.half_space < 0;
+    if (!st.integrates) continue;
+    P.v = values.data() + pr.station * 6 * N;
+    const detail::RadialWeights& W = radial[pr.radial];
+    P.w0 = W.w0.data();
+    P.w1 = W.w1.data();
+    P.w2 = W.w2.data();
+    P.qf = st.f_node;
+    P.nf = st.f_nodes;
+    P.qg = st.g_node;
+    P.ng = st.g_nodes;
+  }
 }
 
 void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& out) {
@@ -669,31 +710,29 @@ void ResponseModel::Impl::integrate(std::size_t first_point, std::size_t last_po
   // The stress integrals of every pair (first panel f and geometric panels g summed apart, then
   // added), two consecutive pairs of one station at once.
   for (std::size_t k = k0; k < k1;) {
-    const Pair& pr = pairs[k];
-    const Station& pst = stations[pr.station];
+    const PairPlan& A = plan[k];
     auto& I = integrals[k];
-    if (!pst.integrates) {
+    if (!A.v) {
       I = {};
       ++k;
       continue;
     }
-    const double* v = values.data() + pr.station * 6 * N;
-    const bool vertical = points[pr.point].vertical_only;
-    const std::size_t o[2] = {pst.f_node, pst.g_node}, len[2] = {pst.f_nodes, pst.g_nodes};
-    const detail::RadialWeights& WA = radial[pr.radial];
     // The next pair goes along when it is of the same station and kind; a lone pair is its own B.
-    const bool both = k + 1 < k1 && pairs[k + 1].station == pr.station && points[pairs[k + 1].point].vertical_only == vertical;
-    const detail::RadialWeights& WB = both ? radial[pairs[k + 1].radial] : WA;
+    const bool both = A.with_next && k + 1 < k1;
+    const PairPlan& B = both ? plan[k + 1] : A;
+    const double* v = A.v;
+    const bool vertical = A.vertical;
+    const std::size_t o[2] = {A.qf, A.qg}, len[2] = {A.nf, A.ng};
     double fA[4] = {}, gA[4] = {}, fB[4] = {}, gB[4] = {};
     double* resA[2] = {fA, gA};
     double* resB[2] = {fB, gB};
     for (int seg = 0; seg < 2; ++seg) {
       const std::size_t q = o[seg];
       if (vertical) {
-        dot_vertical_two(v + 2 * N + q, v + 4 * N + q, WA.w0.data() + q, WB.w0.data() + q, len[seg], resA[seg], resB[seg]);
+        dot_vertical_two(v + 2 * N + q, v + 4 * N + q, A.w0 + q, B.w0 + q, len[seg], resA[seg], resB[seg]);
       } else {
-        dot_stress_two(v + 2 * N + q, v + 3 * N + q, v + 4 * N + q, v + 5 * N + q, WA.w0.data() + q, WA.w1.data() + q,
-                       WA.w2.data() + q, WB.w0.data() + q, WB.w1.data() + q, WB.w2.data() + q, len[seg], resA[seg], resB[seg]);
+        dot_stress_two(v + 2 * N + q, v + 3 * N + q, v + 4 * N + q, v + 5 * N + q, A.w0 + q, A.w1 + q, A.w2 + q, B.w0 + q,
+                       B.w1 + q, B.w2 + q, len[seg], resA[seg], resB[seg]);
       }
     }
     const auto sums = [&](const double* f, const double* g) -> std::array<double, 4> {
@@ -705,6 +744,25 @@ void ResponseModel::Impl::integrate(std::size_t first_point, std::size_t last_po
     k += both ? 2 : 1;
   }
   for (std::size_t k = k0; k < k1; ++k) {
+    const PairPlan& P = plan[k];
+    if (!displacements && P.plain) {  // the stresses alone, as below
+      const auto [iS, iT, iSig, iD] = integrals[k];
+      const double szz = P.pa * iS, srz = P.pa * iT, ssum = P.pa * iSig, sdiff = -P.pa * iD;
+      auto& a = acc[P.acc];
+      if (P.vertical) {
+        a[3] += ssum;
+        a[5] += szz;
+        continue;
+      }
+      const double c2 = P.c * P.c - P.s * P.s, s2 = 2.0 * P.c * P.s;
+      a[3] += 0.5 * (ssum + sdiff * c2);
+      a[4] += 0.5 * (ssum - sdiff * c2);
+      a[5] += szz;
+      a[6] += 0.5 * sdiff * s2;
+      a[7] += srz * P.c;
+      a[8] += srz * P.s;
+      continue;
+    }
     const Pair& pr = pairs[k];
     const detail::RadialWeights& W = radial[pr.radial];
     const Station& pst = stations[pr.station];
