@@ -698,6 +698,27 @@ void ResponseModel::Impl::evaluate_strains(std::size_t first_point, std::size_t 
   for (std::size_t p = first_point; p < last_point; ++p) out[p] = strain_of(p, field(p));
 }
 
+namespace {
+// Adds a pair's stresses (σ_zz, σ_rz, σ_rr + σ_θθ, σ_rr − σ_θθ in its own r–θ frame, at direction
+// (c, s) from its load) to its point's field a (ux uy uz, then σ xx yy zz xy xz yz); a vertical-only
+// point keeps the in-plane sum in a[3].
+inline void add_stresses(std::array<double, 9>& a, bool vertical, double szz, double srz, double ssum, double sdiff,
+                         double c, double s) {
+  if (vertical) {
+    a[3] += ssum;
+    a[5] += szz;
+    return;
+  }
+  const double c2 = c * c - s * s, s2 = 2.0 * c * s;
+  a[3] += 0.5 * (ssum + sdiff * c2);
+  a[4] += 0.5 * (ssum - sdiff * c2);
+  a[5] += szz;
+  a[6] += 0.5 * sdiff * s2;
+  a[7] += srz * c;
+  a[8] += srz * s;
+}
+}  // namespace
+
 void ResponseModel::Impl::integrate(std::size_t first_point, std::size_t last_point) {
   const Structure& s = *structure;
   const auto G_of = [](const Layer& L) { return L.modulus_Pa / (2.0 * (1.0 + L.poisson)); };
@@ -748,19 +769,7 @@ void ResponseModel::Impl::integrate(std::size_t first_point, std::size_t last_po
     if (!displacements && P.plain) {  // the stresses alone, as below
       const auto [iS, iT, iSig, iD] = integrals[k];
       const double szz = P.pa * iS, srz = P.pa * iT, ssum = P.pa * iSig, sdiff = -P.pa * iD;
-      auto& a = acc[P.acc];
-      if (P.vertical) {
-        a[3] += ssum;
-        a[5] += szz;
-        continue;
-      }
-      const double c2 = P.c * P.c - P.s * P.s, s2 = 2.0 * P.c * P.s;
-      a[3] += 0.5 * (ssum + sdiff * c2);
-      a[4] += 0.5 * (ssum - sdiff * c2);
-      a[5] += szz;
-      a[6] += 0.5 * sdiff * s2;
-      a[7] += srz * P.c;
-      a[8] += srz * P.s;
+      add_stresses(acc[P.acc], P.vertical, szz, srz, ssum, sdiff, P.c, P.s);
       continue;
     }
     const Pair& pr = pairs[k];
@@ -801,22 +810,11 @@ void ResponseModel::Impl::integrate(std::size_t first_point, std::size_t last_po
       sdiff += srr - stt;
     }
     if (!displacements) uz = ur = 0.0;
-    const double c2 = pr.c * pr.c - pr.s * pr.s, s2 = 2.0 * pr.c * pr.s;
     auto& a = acc[2 * pr.point + pr.side];
     a[0] += ur * pr.c;
     a[1] += ur * pr.s;
     a[2] += uz;
-    if (vertical) {  // a[3] holds the in-plane sum
-      a[3] += ssum;
-      a[5] += szz;
-      continue;
-    }
-    a[3] += 0.5 * (ssum + sdiff * c2);
-    a[4] += 0.5 * (ssum - sdiff * c2);
-    a[5] += szz;
-    a[6] += 0.5 * sdiff * s2;
-    a[7] += srz * pr.c;
-    a[8] += srz * pr.s;
+    add_stresses(a, vertical, szz, srz, ssum, sdiff, pr.c, pr.s);
   }
 }
 
