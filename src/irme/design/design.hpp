@@ -159,13 +159,13 @@ std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const 
                                                                           const climate::SolverOptions& climate_options = {});
 
 // The wavenumber grids and Bessel weights shared by the runs of one Monte Carlo design
-// (run_monte_carlo sets it up; docs/reliability.md "Speed"). A run that finds reference_depth_m
+// (run_monte_carlo sets it up; docs/reliability.md "Shared wavenumber grids"). A run that finds reference_depth_m
 // empty records its responders' grid depths (one per reference load); later runs lay their
 // grids out on those depths wherever they resolve their own structures
 // (response::SolverOptions::reference_depth_m) and look the Bessel weights up in `weights`. A
 // later run's outputs then depend on the first run's structure within the grid's quadrature error
-// (measured: below 1e-6 relative), not on the order or threads of the later runs, which must only
-// start once the first has finished.
+// (measured on the example's Monte Carlo: within 1.9e-6 relative), not on the order or threads of
+// the later runs, which must only start once the first has finished.
 struct SharedGrids {
   std::vector<double> reference_depth_m;
   std::shared_ptr<response::RadialWeightCache> weights = std::make_shared<response::RadialWeightCache>();
