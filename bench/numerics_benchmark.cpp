@@ -24,49 +24,41 @@ std::vector<double> uniform(std::size_t n, double lo, double hi) {
   return x;
 }
 
-void BM_ExpInPlace(benchmark::State& state) {
-  const auto x = uniform(700, -20.0, 5.0);
+// Time per element over `n` elements in the counter `name`.
+void per_element(benchmark::State& state, const char* name, double n) {
+  state.counters[name] = benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// f(y, n) over a fresh copy y of 700 values uniform in [lo, hi] per iteration.
+template <class F>
+void over_array(benchmark::State& state, double lo, double hi, F f) {
+  const auto x = uniform(700, lo, hi);
   std::vector<double> y(x.size());
   for (auto _ : state) {
     y = x;
-    irme::exp_in_place(y.data(), y.size());
+    f(y.data(), y.size());
     benchmark::DoNotOptimize(y.data());
   }
-  state.counters["ns_per_value"] = benchmark::Counter(double(x.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  per_element(state, "ns_per_value", double(x.size()));
 }
+
+void BM_ExpInPlace(benchmark::State& state) { over_array(state, -20.0, 5.0, irme::exp_in_place); }
 BENCHMARK(BM_ExpInPlace);
 
 void BM_StdExp(benchmark::State& state) {
-  const auto x = uniform(700, -20.0, 5.0);
-  std::vector<double> y(x.size());
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < x.size(); ++i) y[i] = std::exp(x[i]);
-    benchmark::DoNotOptimize(y.data());
-  }
-  state.counters["ns_per_value"] = benchmark::Counter(double(x.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  over_array(state, -20.0, 5.0, [](double* y, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) y[i] = std::exp(y[i]);
+  });
 }
 BENCHMARK(BM_StdExp);
 
-void BM_LogInPlace(benchmark::State& state) {
-  const auto x = uniform(700, 1e-3, 1e3);
-  std::vector<double> y(x.size());
-  for (auto _ : state) {
-    y = x;
-    irme::log_in_place(y.data(), y.size());
-    benchmark::DoNotOptimize(y.data());
-  }
-  state.counters["ns_per_value"] = benchmark::Counter(double(x.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-}
+void BM_LogInPlace(benchmark::State& state) { over_array(state, 1e-3, 1e3, irme::log_in_place); }
 BENCHMARK(BM_LogInPlace);
 
 void BM_StdLog(benchmark::State& state) {
-  const auto x = uniform(700, 1e-3, 1e3);
-  std::vector<double> y(x.size());
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < x.size(); ++i) y[i] = std::log(x[i]);
-    benchmark::DoNotOptimize(y.data());
-  }
-  state.counters["ns_per_value"] = benchmark::Counter(double(x.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  over_array(state, 1e-3, 1e3, [](double* y, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) y[i] = std::log(y[i]);
+  });
 }
 BENCHMARK(BM_StdLog);
 
@@ -86,7 +78,7 @@ void BM_LargestEigenvalues(benchmark::State& state) {
                                       out.data(), out.size());
     benchmark::DoNotOptimize(out.data());
   }
-  state.counters["ns_per_tensor"] = benchmark::Counter(70.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  per_element(state, "ns_per_tensor", 70.0);
 }
 BENCHMARK(BM_LargestEigenvalues);
 
@@ -103,7 +95,7 @@ void BM_EigenComputeDirect(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(out.data());
   }
-  state.counters["ns_per_tensor"] = benchmark::Counter(70.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  per_element(state, "ns_per_tensor", 70.0);
 }
 BENCHMARK(BM_EigenComputeDirect);
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -95,6 +96,16 @@ void expect_fast_near_exact(const irme::design::DesignResult& fast, const irme::
   std::printf("%s, fast vs exact: damage %.2e %.2e, PWC %.2e, rut %.2e; solves %zu vs %zu\n", what,
               rel(f.damage[0], e.damage[0]), rel(f.damage[1], e.damage[1]), rel(f.pwc_percent, e.pwc_percent),
               rel(f.rut_total_m, e.rut_total_m), fast.solves, exact.solves);
+}
+
+// Two runs' final damage (both asphalt layers) and PWC within `bound` relative, printed with the
+// total rut's difference under `what`.
+void expect_final_damage_and_pwc_near(const irme::design::IncrementRecord& a, const irme::design::IncrementRecord& b,
+                                      double bound, const std::string& what) {
+  std::printf("%s: damage %.2e %.2e, PWC %.2e, rut %.2e\n", what.c_str(), rel(a.damage[0], b.damage[0]),
+              rel(a.damage[1], b.damage[1]), rel(a.pwc_percent, b.pwc_percent), rel(a.rut_total_m, b.rut_total_m));
+  for (std::size_t k = 0; k < 2; ++k) EXPECT_LT(rel(a.damage[k], b.damage[k]), bound) << what << " layer " << k;
+  EXPECT_LT(rel(a.pwc_percent, b.pwc_percent), bound) << what;
 }
 
 // The bundled Sacramento example (its climate, traffic and structure) cut to its first `years`.
@@ -231,10 +242,7 @@ TEST(DesignNumerics, SharedGridsMoveARealisationByLessThan1e5) {
     EXPECT_GT(shared.grids->weights->hits(), hits) << f;
     const auto& a = on_shared.increments.back();
     const auto& b = own.increments.back();
-    std::printf("shared vs own grids (factor %.2f): damage %.2e %.2e, PWC %.2e, rut %.2e\n", f, rel(a.damage[0], b.damage[0]),
-                rel(a.damage[1], b.damage[1]), rel(a.pwc_percent, b.pwc_percent), rel(a.rut_total_m, b.rut_total_m));
-    for (std::size_t k = 0; k < 2; ++k) EXPECT_LT(rel(a.damage[k], b.damage[k]), 1e-5) << f << " layer " << k;
-    EXPECT_LT(rel(a.pwc_percent, b.pwc_percent), 1e-5) << f;
+    expect_final_damage_and_pwc_near(a, b, 1e-5, fmt::format("shared vs own grids (factor {:.2f})", f));
     EXPECT_LT(rel(a.rut_total_m, b.rut_total_m), 1e-5) << f;
     irme::design::DesignRunOptions two = shared;
     two.threads = 2;
@@ -259,10 +267,7 @@ TEST(DesignNumerics, EightKernelNodesPerPanelAgreeWithTwelveOnTheExample) {
   ASSERT_TRUE(coarse.usable && full.usable);
   const auto& c = coarse.increments.back();
   const auto& f = full.increments.back();
-  std::printf("kernel order 8 vs 12: damage %.2e %.2e, PWC %.2e, rut %.2e\n", rel(c.damage[0], f.damage[0]),
-              rel(c.damage[1], f.damage[1]), rel(c.pwc_percent, f.pwc_percent), rel(c.rut_total_m, f.rut_total_m));
-  for (std::size_t a = 0; a < 2; ++a) EXPECT_LT(rel(c.damage[a], f.damage[a]), 1e-5) << a;
-  EXPECT_LT(rel(c.pwc_percent, f.pwc_percent), 1e-5);
+  expect_final_damage_and_pwc_near(c, f, 1e-5, "kernel order 8 vs 12");
   for (std::size_t i = 0; i < 5; ++i) EXPECT_LT(rel(c.rut_m[i], f.rut_m[i]), 1e-5) << i;
   EXPECT_NE(c.damage[0], f.damage[0]);  // two different quadratures were run
 }

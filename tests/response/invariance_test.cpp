@@ -214,8 +214,7 @@ TEST(Invariance, EvaluateStrainsGivesTheSolvesStrainsToTheLastBit) {
   for (double f : {1.0, 0.3}) {
     s.layers[0].modulus_Pa = rc.structure.layers[0].modulus_Pa * f;
     const auto a = model.solve(s);
-    std::vector<r::PointResponse> staged;
-    model.begin(s, staged);
+    model.begin(s);
     model.nodes(0, 1);
     std::vector<r::SymmetricTensor> strains;
     const std::size_t half = points.size() / 2;

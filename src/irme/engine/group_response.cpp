@@ -206,7 +206,7 @@ void GroupResponder::solve(const response::Structure& s, std::vector<double>& ou
 }
 
 void GroupResponder::begin(const response::Structure& s, std::vector<double>& out) const {
-  model_->begin(s, responses_);
+  model_->begin(s);
   tensors_.resize(n_points_ + far_.size());
   for (auto& v : superposed_) v.resize(size_);
   out.resize(size_);

@@ -124,7 +124,6 @@ class GroupResponder {
   std::pair<std::size_t, std::size_t> outputs_of(std::size_t station) const {
     return {group_offset_[station * groups_.size()], station + 1 < stations_.size() ? group_offset_[(station + 1) * groups_.size()] : size_};
   }
-  mutable std::vector<response::PointResponse> responses_;  // the engine stages' output (unused: strains go to tensors_)
   mutable std::vector<response::SymmetricTensor> tensors_;   // scratch: the sources' strains
   mutable std::array<std::vector<double>, 6> superposed_;     // scratch: the outputs' tensors (xx yy zz xy xz yz)
 };

@@ -219,10 +219,15 @@ void scatter_panel_weights(const double* w, std::size_t panel, int order, Radial
     for (std::size_t c = 0; c < n; ++c) (*dst[k])[panel * n + c] = w[k * n + c];
 }
 
+RadialWeights zero_radial_weights(std::size_t panels, int order) {
+  RadialWeights W;
+  for (auto* v : {&W.w0m, &W.w1m, &W.w0, &W.w1, &W.w2}) v->assign(panels * static_cast<std::size_t>(order), 0.0);
+  return W;
+}
+
 RadialWeights radial_weights(const std::vector<Panel>& panels, const std::vector<char>& use, double a,
                              double r, int order) {
-  RadialWeights W;
-  for (auto* v : {&W.w0m, &W.w1m, &W.w0, &W.w1, &W.w2}) v->assign(panels.size() * static_cast<std::size_t>(order), 0.0);
+  RadialWeights W = zero_radial_weights(panels.size(), order);
   double w[5 * kKernelOrder];
   for (std::size_t p = 0; p < panels.size(); ++p) {
     if (!use[p]) continue;

@@ -278,7 +278,7 @@ struct ResponseModel::Impl {
   void build(const Structure& s, const SolverOptions& o);
   void run(const Structure& s, std::vector<PointResponse>& out);
   // run() in stages (ResponseModel::begin/nodes/evaluate).
-  void begin(const Structure& s, std::vector<PointResponse>& out);
+  void begin(const Structure& s);
   void nodes(std::size_t part, std::size_t parts);
   void evaluate(std::size_t first_point, std::size_t last_point, std::vector<PointResponse>& out);
   void evaluate_strains(std::size_t first_point, std::size_t last_point, SymmetricTensor* out);
@@ -588,12 +588,13 @@ void ResponseModel::Impl::make_plan() {
 }
 
 void ResponseModel::Impl::run(const Structure& s, std::vector<PointResponse>& out) {
-  begin(s, out);
+  begin(s);
+  out.resize(points.size());
   nodes(0, 1);
   evaluate(0, points.size(), out);
 }
 
-void ResponseModel::Impl::begin(const Structure& s, std::vector<PointResponse>& out) {
+void ResponseModel::Impl::begin(const Structure& s) {
   s.validate();
   if (s.layers.size() != n_layers) {
     throw InputError("/layers", fmt::format("ResponseModel was built for {} layers, got {}", n_layers,
@@ -630,7 +631,6 @@ void ResponseModel::Impl::begin(const Structure& s, std::vector<PointResponse>& 
                          : 0.0;
   }
   all_amps.resize(km.size() * n_layers);
-  out.resize(points.size());
   acc.resize(2 * points.size());
   integrals.resize(pairs.size());
 }
@@ -789,7 +789,7 @@ void ResponseModel::Impl::integrate(std::size_t first_point, std::size_t last_po
     const auto [iS, iT, iSig, iD] = integrals[k];
     const CircularLoad& ld = loads[pr.load];
     const double pa = ld.pressure_Pa * ld.radius_m;
-    double uz = displacements ? pa * iU / (2.0 * Gref) : 0.0, ur = displacements ? pa * iV / (2.0 * Gref) : 0.0;
+    double uz = pa * iU / (2.0 * Gref), ur = pa * iV / (2.0 * Gref);
     double szz = pa * iS, srz = pa * iT, ssum = pa * iSig, sdiff = -pa * iD;
     if (stations[pr.station].surface) {
       const auto c = detail::surface_half_space(s.layers[0].modulus_Pa, nu0, ld.pressure_Pa, ld.radius_m, pr.r);
@@ -837,7 +837,11 @@ std::vector<PointResponse> ResponseModel::solve(const Structure& structure) cons
 void ResponseModel::solve(const Structure& structure, std::vector<PointResponse>& out) const {
   impl_->run(structure, out);
 }
-void ResponseModel::begin(const Structure& structure, std::vector<PointResponse>& out) const { impl_->begin(structure, out); }
+void ResponseModel::begin(const Structure& structure, std::vector<PointResponse>& out) const {
+  impl_->begin(structure);
+  out.resize(impl_->points.size());
+}
+void ResponseModel::begin(const Structure& structure) const { impl_->begin(structure); }
 void ResponseModel::nodes(std::size_t part, std::size_t parts) const { impl_->nodes(part, parts); }
 std::size_t ResponseModel::evaluation_work(std::size_t point) const {
   const Impl& m = *impl_;

@@ -186,8 +186,10 @@ class ResponseModel {
   void begin(const Structure& structure, std::vector<PointResponse>& out) const;
   void nodes(std::size_t part, std::size_t parts) const;
   void evaluate(std::size_t first_point, std::size_t last_point, std::vector<PointResponse>& out) const;
-  // evaluate() for callers that need strains only: out[p] is the strain of point p, the same to
-  // the last bit (`out` is grown to the points if shorter; other elements are left as they are).
+  // The stages for callers that need strains only: begin(structure) (begin() without its
+  // output), nodes(), then evaluate_strains(): out[p] is the strain of point p, the same to the
+  // last bit (`out` is grown to the points if shorter; other elements are left as they are).
+  void begin(const Structure& structure) const;
   void evaluate_strains(std::size_t first_point, std::size_t last_point, std::vector<SymmetricTensor>& out) const;
   // The work of evaluate() for one point (products of its wavenumber integrals), for splitting
   // point ranges evenly.

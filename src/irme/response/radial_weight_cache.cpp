@@ -51,8 +51,7 @@ RadialWeights radial_weights(RadialWeightCache* cache, const std::vector<Panel>&
   if (!cache) return radial_weights(panels, use, a, r, order);
   auto& c = cache->impl();
   const auto n = static_cast<std::size_t>(order);
-  RadialWeights W;
-  for (auto* v : {&W.w0m, &W.w1m, &W.w0, &W.w1, &W.w2}) v->assign(panels.size() * n, 0.0);
+  RadialWeights W = zero_radial_weights(panels.size(), order);
   std::vector<std::size_t> missing;
   {
     std::lock_guard lock(c.mutex);

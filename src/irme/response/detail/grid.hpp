@@ -87,6 +87,8 @@ RadialWeights radial_weights(const std::vector<Panel>& panels, const std::vector
 void panel_radial_weights(const Panel& panel, double a, double r, int order, double* out);
 // Copies those 5·order values into W's arrays at `panel`.
 void scatter_panel_weights(const double* w, std::size_t panel, int order, RadialWeights& W);
+// Weights of `panels` panels, all zero (what radial_weights gives an unused panel).
+RadialWeights zero_radial_weights(std::size_t panels, int order);
 
 // The number of Bessel evaluation nodes radial_weights(panels, use, a, r) uses (a double, so that
 // an impossible request shows as a huge or infinite count rather than overflowing).
