@@ -83,8 +83,16 @@ TEST_F(DesignCli, BadInputNamesTheFieldAndTheValue) {
   EXPECT_NE(bad(p).err.find("/time/period_temperatures/classes: must be an integer in [1, 8], got 9"), std::string::npos);
   p = project();
   p["time"]["period_temperatures"] = "weekly";
-  EXPECT_NE(bad(p).err.find("/time/period_temperatures: expected \"middle_day\", \"increment_mean\" or {\"classes\": 1..8}, got \"weekly\""),
+  EXPECT_NE(bad(p).err.find("/time/period_temperatures: expected \"middle_day\", \"increment_mean\", {\"classes\": 1..8} or "
+                            "{\"days_per_class\": 1..366}, got \"weekly\""),
             std::string::npos);
+  p = project();
+  p["time"]["period_temperatures"] = {{"days_per_class", 0}};
+  EXPECT_NE(bad(p).err.find("/time/period_temperatures/days_per_class: must be an integer in [1, 366], got 0"), std::string::npos);
+  p = project();
+  p["time"]["period_temperatures"] = {{"classes", 4}, {"days_per_class", 3}};
+  EXPECT_NE(bad(p).err.find("/time/period_temperatures: give one of \"classes\" and \"days_per_class\", not both"), std::string::npos);
+
   p = project();
   p["time"]["start_date"] = "2027-02-30";
   EXPECT_NE(bad(p).err.find("/time/start_date: expected a date YYYY-MM-DD, got \"2027-02-30\""), std::string::npos);

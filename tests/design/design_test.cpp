@@ -363,6 +363,56 @@ TEST(DesignTemperatureClasses, HalvingTheIncrementMovesTheExampleLittleWithFourC
   EXPECT_GT(middle_day[2], 0.05);  // the middle-day rule fails this check (the test is not empty)
 }
 
+// Classes of three days ("period_temperatures": {"days_per_class": 3}) on the 20-year Sacramento
+// example: every class solved at its days' mean temperatures, seasonal factors and interfaces.
+// Halving the increment (30 -> 15 days) keeps the class size, so final damage, PWC and rut move
+// by less than issue 8's 1 % (measured 0.01 %, 0.02 %, 0.06 %, 0.46 %), where the middle day moves
+// the PWC by 10.6 % (docs/design-simulation.md "Checks").
+TEST(DesignClassesOfDays, HalvingTheIncrementMovesTheTwentyYearExampleByLessThanOnePercent) {
+  DesignProject p = example_first_years(20.0);
+  p.time.days_per_class = 3;
+  irme::design::DesignRunOptions o;
+  o.temperatures = irme::design::precompute_temperatures(p);
+  const auto a = irme::design::run_design(p, o);
+  p.time.increment_days = 15;
+  const auto b = irme::design::run_design(p, o);
+  ASSERT_TRUE(a.usable && b.usable) << a.message << b.message;
+  const auto& x = a.increments.back();
+  const auto& y = b.increments.back();
+  std::printf("3-day classes, 15 vs 30 days: damage %.2e %.2e, PWC %.2e, rut %.2e\n", rel(y.damage[0], x.damage[0]),
+              rel(y.damage[1], x.damage[1]), rel(y.pwc_percent, x.pwc_percent), rel(y.rut_total_m, x.rut_total_m));
+  EXPECT_LT(rel(y.damage[0], x.damage[0]), 0.01);
+  EXPECT_LT(rel(y.damage[1], x.damage[1]), 0.01);
+  EXPECT_LT(rel(y.pwc_percent, x.pwc_percent), 0.01);
+  EXPECT_LT(rel(y.rut_total_m, x.rut_total_m), 0.01);
+  EXPECT_GT(x.pwc_percent, 0.1);  // the PWC is not trivially small
+}
+
+// Classes of D days: an increment of N days has ⌈N/D⌉ classes per period, each solved at the
+// reference loads (so the solves count them), and a class of the whole increment is the
+// increment mean.
+TEST(DesignClassesOfDays, AnIncrementOfNDaysHasCeilNOverDClasses) {
+  json d = design_json(1.0, 30);  // 365 days: 12 increments of 30 days and one of 5
+  d["time"]["period_temperatures"] = {{"days_per_class", 7}};
+  const auto p = irme::design::parse_design_project(d, ".");
+  EXPECT_EQ(p.time.days_per_class, 7);
+  const auto r = irme::design::run_design(p);
+  ASSERT_TRUE(r.usable) << r.message;
+  EXPECT_EQ(r.solves, r.reference_loads * 5u * (12u * 5u + 1u));  // ⌈30/7⌉ = 5, ⌈5/7⌉ = 1
+  d["time"]["period_temperatures"] = {{"days_per_class", 30}};
+  d["time"]["design_life_years"] = 60.0 / 365.0;
+  json m = d;
+  m["time"]["period_temperatures"] = "increment_mean";
+  const auto whole = irme::design::run_design(irme::design::parse_design_project(d, "."));
+  const auto mean = irme::design::run_design(irme::design::parse_design_project(m, "."));
+  ASSERT_TRUE(whole.usable && mean.usable);
+  // The same days, temperatures and seasonal factors; the interfaces at the increment's middle ESAL
+  // rather than each period's (the rut measured 2.7e-3 apart).
+  EXPECT_NEAR(whole.increments.back().damage[0] / mean.increments.back().damage[0], 1.0, 1e-3);
+  EXPECT_NEAR(whole.increments.back().rut_total_m / mean.increments.back().rut_total_m, 1.0, 5e-3);
+  EXPECT_EQ(whole.solves, mean.solves);
+}
+
 TEST(DesignTemperatureClasses, ClassesAreReadStrictly) {
   json d = design_json(1.0, 30);
   d["time"]["period_temperatures"] = {{"classes", 3}};

@@ -192,6 +192,10 @@ class TemperatureHistory {
   double at(std::size_t hour, std::size_t depth_index) const { return values_[row(hour) * depths_.size() + depth_index]; }
   // Linear in depth between kept depths (they are ascending); constant beyond the first/last.
   double at_depth(std::size_t hour, double depth_m) const;
+  // sums[k] += Σ_i at_depth(hours[i] + offset, depths[k]), adding in the order of `hours` (the
+  // same sums, to the last bit, as calling at_depth hour by hour; the depth brackets found once).
+  void add_at_depths(const std::int64_t* hours, std::size_t count, std::int64_t offset, const double* depths,
+                     std::size_t n_depths, double* sums) const;
   // Pointer to the depths_m().size() values of one hour.
   const double* profile(std::size_t hour) const { return values_.data() + row(hour) * depths_.size(); }
   CalendarHour calendar(std::size_t hour) const;

@@ -69,6 +69,35 @@ double TemperatureHistory::at_depth(std::size_t hour, double z) const {
   return p[i - 1] + w * (p[i] - p[i - 1]);
 }
 
+void TemperatureHistory::add_at_depths(const std::int64_t* hours, std::size_t count, std::int64_t offset,
+                                       const double* depths, std::size_t n_depths, double* sums) const {
+  const std::size_t n = depths_.size();
+  // Per depth: the bracket i (0: the first value, n: the last) and the weight, as at_depth.
+  thread_local std::vector<std::size_t> bracket;
+  thread_local std::vector<double> weight;
+  bracket.resize(n_depths);
+  weight.resize(n_depths);
+  for (std::size_t k = 0; k < n_depths; ++k) {
+    const double z = depths[k];
+    if (n == 1 || z <= depths_.front()) {
+      bracket[k] = 0;
+    } else if (z >= depths_.back()) {
+      bracket[k] = n;
+    } else {
+      const std::size_t i = static_cast<std::size_t>(std::upper_bound(depths_.begin(), depths_.end(), z) - depths_.begin());
+      bracket[k] = i;
+      weight[k] = (z - depths_[i - 1]) / (depths_[i] - depths_[i - 1]);
+    }
+  }
+  for (std::size_t h = 0; h < count; ++h) {
+    const double* p = profile(static_cast<std::size_t>(hours[h] + offset));
+    for (std::size_t k = 0; k < n_depths; ++k) {
+      const std::size_t i = bracket[k];
+      sums[k] += i == 0 ? p[0] : i == n ? p[n - 1] : p[i - 1] + weight[k] * (p[i] - p[i - 1]);
+    }
+  }
+}
+
 CalendarHour TemperatureHistory::calendar(std::size_t hour) const { return calendar_[hour % calendar_.size()]; }
 
 std::vector<double> default_depths(const std::vector<ThermalLayer>& layers, const std::vector<std::size_t>& thirds,

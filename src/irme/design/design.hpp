@@ -89,6 +89,9 @@ struct Time {
   // numbers of consecutive-ranked days; each class is a sub-period at its days' mean temperatures
   // with its share of the period's traffic (docs/design-simulation.md "Time").
   int temperature_classes = 0;
+  // {"days_per_class": D} (1..366; 0 = not used): as "classes", with C = ⌈N/D⌉ classes of an
+  // increment of N days (classes of D days, or nearly).
+  int days_per_class = 0;
 };
 
 struct Limits {
@@ -155,8 +158,12 @@ DesignProject parse_design_project(const json& document, const std::filesystem::
 // increment's periods), so share it only between runs with the same `time` settings; reading
 // another hour throws std::out_of_range.
 // `climate_options`: the climate model's numerics (e.g. periodic_tolerance_C < 0 steps every hour).
+// `shared`: for runs of other layer depths too (every 5 mm through the asphalt); otherwise a
+// project whose period temperatures read every day (increment mean, classes) keeps only its own
+// depths (run_design's own call).
 std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const DesignProject& project,
-                                                                          const climate::SolverOptions& climate_options = {});
+                                                                          const climate::SolverOptions& climate_options = {},
+                                                                          bool shared = false);
 
 // The wavenumber grids and Bessel weights shared by the runs of one Monte Carlo design
 // (run_monte_carlo sets it up; docs/reliability.md "Shared wavenumber grids"). A run that finds reference_depth_m

@@ -69,17 +69,19 @@ Time parse_time(const json& v, const std::string& where) {
   Time t;
   if (auto pt = v.find("period_temperatures"); pt != v.end()) {
     const std::string w = child_pointer(where, "period_temperatures");
+    constexpr const char* kExpected = "expected \"middle_day\", \"increment_mean\", {\"classes\": 1..8} or {\"days_per_class\": 1..366}";
     if (pt->is_object()) {
-      check_keys(*pt, {"classes"}, w);
-      if (!pt->contains("classes")) throw InputError(child_pointer(w, "classes"), "missing required field");
-      t.temperature_classes = integer_field(*pt, "classes", w, 0, 1, 8);
+      check_keys(*pt, {"classes", "days_per_class"}, w);
+      const bool by_count = pt->contains("classes"), by_size = pt->contains("days_per_class");
+      if (by_count == by_size)
+        throw InputError(w, std::string(by_count ? "give one of \"classes\" and \"days_per_class\", not both" : kExpected) + ", got " + pt->dump());
+      if (by_count) t.temperature_classes = integer_field(*pt, "classes", w, 0, 1, 8);
+      else t.days_per_class = integer_field(*pt, "days_per_class", w, 0, 1, 366);
     } else {
-      if (!pt->is_string())
-        throw InputError(w, "expected \"middle_day\", \"increment_mean\" or {\"classes\": 1..8}, got " + pt->dump());
+      if (!pt->is_string()) throw InputError(w, std::string(kExpected) + ", got " + pt->dump());
       const std::string s = io::string_field(v, "period_temperatures", where);
       if (s == "increment_mean") t.increment_mean_temperatures = true;
-      else if (s != "middle_day")
-        throw InputError(w, "expected \"middle_day\", \"increment_mean\" or {\"classes\": 1..8}, got \"" + s + "\"");
+      else if (s != "middle_day") throw InputError(w, std::string(kExpected) + ", got \"" + s + "\"");
     }
   }
   {

@@ -100,6 +100,9 @@ class ClimateTemperatures : public engine::HourlyTemperatures {
       : history_(std::move(h)), offset_(offset), year_(std::move(first_year)) {}
   std::int64_t hours() const override { return static_cast<std::int64_t>(history_->hours()) - offset_; }
   double at(std::int64_t hour, double z) const override { return history_->at_depth(static_cast<std::size_t>(hour + offset_), z); }
+  void add_sums(const std::int64_t* hours, std::size_t count, const double* depths, std::size_t n_depths, double* sums) const override {
+    history_->add_at_depths(hours, count, offset_, depths, n_depths, sums);
+  }
   bool has(std::int64_t hour) const override { return hour >= 0 && hour < hours() && history_->kept(static_cast<std::size_t>(hour + offset_)); }
   YearSummary first_year(double z) const override {
     const auto& d = history_->depths_m();
@@ -119,7 +122,7 @@ class ClimateTemperatures : public engine::HourlyTemperatures {
 }  // namespace
 
 std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const DesignProject& p,
-                                                                          const climate::SolverOptions& climate_options) {
+                                                                          const climate::SolverOptions& climate_options, bool shared) {
   if (p.temperature.kind == TemperatureInput::Kind::climate) {
     std::vector<climate::ThermalLayer> layers;
     double asphalt_bottom = 0.0;
@@ -132,12 +135,24 @@ std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const 
       if (is_asphalt(l)) asphalt_bottom += l.spec.thickness_m;
       layers.push_back(t);
     }
-    // Depths every 5 mm through the asphalt and 20 mm beyond (values are interpolated in depth, so
-    // realisations with other thicknesses may share the history).
+    const bool every_day = p.time.increment_mean_temperatures || p.time.temperature_classes > 0 || p.time.days_per_class > 0;
+    // Depths every 5 mm through the asphalt and 100 mm beyond (values are interpolated in depth, so
+    // realisations with other thicknesses may share the history); a run of its own that reads
+    // every day keeps only the depths it reads (one third of each asphalt layer, the asphalt
+    // sublayers' middles): a sixth of the memory.
     std::vector<double> depths;
     const double deep = p.temperature.climate.deep_depth_m;
-    for (double z = 0.0; z < std::min(asphalt_bottom + 0.1, deep); z += 0.005) depths.push_back(z);
-    depths.push_back(std::min(asphalt_bottom + 0.1, deep));
+    if (every_day && !shared) {
+      std::vector<double> th;
+      for (std::size_t i = 0; i < p.layers.size() && is_asphalt(p.layers[i]); ++i) {
+        th.push_back(p.layers[i].spec.thickness_m);
+        depths.push_back(std::min(materials::layer_evaluation_depth_m(p.depth_of_top_m(i), th.back()), deep));
+      }
+      for (const auto& sl : materials::asphalt_sublayers(th)) depths.push_back(std::min(sl.mid_depth_m(), deep));
+    } else {
+      for (double z = 0.0; z < std::min(asphalt_bottom + 0.1, deep); z += 0.005) depths.push_back(z);
+      depths.push_back(std::min(asphalt_bottom + 0.1, deep));
+    }
     const std::int64_t offset = std::int64_t(day_of_year(p.time.start) - 1) * 24;
     const std::int64_t hours_needed = offset + (p.life_days() + 2) * 24;
     const int years = static_cast<int>((hours_needed + climate::kHoursPerYear - 1) / climate::kHoursPerYear);
@@ -151,7 +166,6 @@ std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const 
       const std::int64_t h = offset + run_hour;
       if (h >= 0 && h < std::int64_t(reported)) keep[static_cast<std::size_t>(h)] = true;
     };
-    const bool every_day = p.time.increment_mean_temperatures || p.time.temperature_classes > 0;
     for (std::size_t inc = 0; inc < p.increments(); ++inc) {
       const std::int64_t d0 = std::int64_t(inc) * p.time.increment_days;
       const std::int64_t d1 = std::min<std::int64_t>(d0 + p.time.increment_days, p.life_days());
@@ -399,8 +413,11 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
   committed.delta_m.assign(unbound_ruts.size(), 0.0);
 
   const std::size_t NI = p.increments();
-  // Temperature classes per period: 0 = the middle day; "increment_mean" = one class of all the days.
-  const int n_classes = p.time.temperature_classes > 0 ? p.time.temperature_classes : (p.time.increment_mean_temperatures ? 1 : 0);
+  // Temperature classes per period: 0 = the middle day; "increment_mean" = one class of all the
+  // days; C ≥ 2 classes; −1 classes of days_per_class days.
+  const int n_classes = p.time.days_per_class > 0 ? -1
+                        : p.time.temperature_classes > 0 ? p.time.temperature_classes
+                                                         : (p.time.increment_mean_temperatures ? 1 : 0);
   const std::int64_t start_day = days_from_civil(p.time.start);
   std::vector<std::vector<double>> strains(R);
   std::vector<response::Structure> ref_structure(R);
@@ -436,6 +453,46 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     t.unbound_second.assign(unbound_ruts.size(), 0.0);
   }
   std::vector<double> E(n), Ei(n), T(n), k(n - 1), bond(n - 1), T_sub(sublayers.size());
+  // Per asphalt layer: log10 of its loading time and of the binder viscosity at the master curve's
+  // reference temperature (the moduli of every class from the same bits as modulus_MPa).
+  std::vector<double> log10_lt(A), log10_eta_ref(A);
+  for (std::size_t a = 0; a < A; ++a) {
+    const auto& mc = layers[a].spec.asphalt.master_curve;
+    log10_lt[a] = std::log10(materials::pavement_loading_time_s(z_third[a], tr.speed_m_per_s));
+    log10_eta_ref[a] = materials::log10_viscosity_cP(mc.A, mc.VTS, mc.reference_temperature_C);
+  }
+  // Tseng–Lytton coefficients of the layers with a given water content (the others' follow the modulus).
+  std::vector<materials::TsengLyttonCoefficients> tl_fixed(unbound_ruts.size());
+  for (std::size_t j = 0; j < unbound_ruts.size(); ++j) {
+    const auto& law = *layers[unbound_ruts[j].layer].unbound_rutting;
+    if (law.water_content_percent) tl_fixed[j] = materials::tseng_lytton_coefficients(law, 0.0);
+  }
+  // The depths of a class's temperatures (one third of each asphalt layer, then the sublayers)
+  // and the run hour of period q's hour j on day dd.
+  std::vector<double> class_depths(z_third), class_sums;
+  for (const auto& sl : sublayers) class_depths.push_back(sl.z_mid_m);
+  std::vector<std::int64_t> class_hours;
+  const auto checked_hour = [&](std::size_t qq, std::int64_t dd, int j) {
+    const std::int64_t hr = period_run_hour(p, qq, dd, j);
+    if (hr >= temps->hours())
+      throw InputError("/temperature", fmt::format("the temperatures end at hour {}, the run needs hour {}", temps->hours() - 1, hr));
+    return hr;
+  };
+  // Rules that read every day: each day's sums over each period's hours at the class depths,
+  // [(day·periods + q)·depths + k], read from the source once (a Monte Carlo's shared history is
+  // large: its rows are read once, not once per rank and class).
+  const std::size_t n_periods = p.time.periods.size(), n_depths = class_depths.size();
+  std::vector<double> day_sums;
+  const auto day_sum = [&](std::int64_t dd, std::size_t qq) { return &day_sums[(std::size_t(dd) * n_periods + qq) * n_depths]; };
+  if (n_classes != 0) {
+    day_sums.assign(std::size_t(p.life_days()) * n_periods * n_depths, 0.0);
+    for (std::int64_t dd = 0; dd < p.life_days(); ++dd)
+      for (std::size_t qq = 0; qq < n_periods; ++qq) {
+        class_hours.clear();
+        for (int j = 0; j < p.time.periods[qq].hours; ++j) class_hours.push_back(checked_hour(qq, dd, j));
+        temps->add_sums(class_hours.data(), class_hours.size(), class_depths.data(), n_depths, day_sum(dd, qq));
+      }
+  }
   const double inf = std::numeric_limits<double>::infinity();
 
   // ---- The steps on the engine's driver: step = increment (its representative day), substep =
@@ -449,6 +506,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     Date mid_date;
     int doy = 0;
     double age_months = 0.0, trucks = 0.0;
+    double esal0 = 0.0;            // the cumulative ESAL at the increment's start
     std::vector<double> seasonal;  // per layer: the seasonal factor of the representative day (unbound layers)
   } cur;
   // Per load (the 40 kN dual wheel, then 2 × each reference tyre load) and unbound layer: (P/P_ref)^n.
@@ -466,7 +524,8 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     return loc.substep >= 0 ? period_where(loc.step, loc.substep)
                             : fmt::format("increment {} ({})", loc.step + 1, format_date(cur.mid_date));
   };
-  steps.begin = [&](std::int64_t inc, const State&, Record& r) {
+  steps.begin = [&](std::int64_t inc, const State& start, Record& r) {
+    cur.esal0 = start.esal;
     cur.d0 = inc * p.time.increment_days;
     cur.d1 = std::min<std::int64_t>(cur.d0 + p.time.increment_days, life_days);
     cur.mid = cur.d0 + (cur.d1 - cur.d0) / 2;  // the representative (middle) day
@@ -492,12 +551,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     const std::int64_t d0 = cur.d0, d1 = cur.d1, mid = cur.mid;
     const double inc_trucks = cur.trucks;
     const auto& q = periods[per];
-    const auto hour_of = [&](std::int64_t dd, int j) {  // run hour of the period's hour j on day dd
-      const std::int64_t hr = period_run_hour(p, per, dd, j);
-      if (hr >= temps->hours())
-        throw InputError("/temperature", fmt::format("the temperatures end at hour {}, the run needs hour {}", temps->hours() - 1, hr));
-      return hr;
-    };
+    const auto hour_of = [&](std::int64_t dd, int j) { return checked_hour(per, dd, j); };
     // The classes' days, each class in day order: the representative day; every day of the
     // increment; or the days ranked by the period's mean temperature at one third of the top
     // asphalt layer (ties by day) and cut into C runs of ⌊c·N/C⌋ … ⌊(c+1)·N/C⌋ − 1, coldest first.
@@ -510,13 +564,11 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
       if (n_classes == 1) {
         class_days.push_back(days);
       } else {
-        const std::size_t N = days.size(), C = std::min(static_cast<std::size_t>(n_classes), N);
+        const std::size_t N = days.size();
+        const std::size_t C = n_classes > 0 ? std::min(static_cast<std::size_t>(n_classes), N)
+                                            : (N + static_cast<std::size_t>(p.time.days_per_class) - 1) / static_cast<std::size_t>(p.time.days_per_class);
         std::vector<double> t_ref(N);
-        for (std::size_t i = 0; i < N; ++i) {
-          double s = 0.0;
-          for (int j = 0; j < q.hours; ++j) s += temps->at(hour_of(days[i], j), z_third[0]);
-          t_ref[i] = s / double(q.hours);
-        }
+        for (std::size_t i = 0; i < N; ++i) t_ref[i] = day_sum(days[i], per)[0] / double(q.hours);
         std::vector<std::size_t> order(N);
         for (std::size_t i = 0; i < N; ++i) order[i] = i;
         std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return t_ref[a] < t_ref[b] || (t_ref[a] == t_ref[b] && a < b); });
@@ -541,38 +593,55 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     prec.damage_increment.assign(n, 0.0);
     prec.rut_increment_m.assign(n, 0.0);
     double f_sum = 0.0;
+    PeriodRecord cp;  // a class (reused: its vectors keep their storage)
+    std::vector<double> E_unbound_40;
     for (std::size_t c = 0; c < class_days.size(); ++c) {
       const auto& cdays = class_days[c];
       const double wc = n_classes == 0 ? 1.0 : double(cdays.size()) / days_total;  // the class's share of the period's traffic
       const auto where = [&](const std::string& what) {
         return period_where(inc_, per_) + (class_days.size() > 1 ? fmt::format(", temperature class {}", c + 1) : std::string()) + ": " + what;
       };
-      const auto period_mean = [&](double z) {
-        double s = 0.0;
+      // The period's mean temperatures over the class's days at the class depths.
+      class_sums.assign(n_depths, 0.0);
+      if (n_classes == 0) {
+        class_hours.clear();
         for (const std::int64_t dd : cdays)
-          for (int j = 0; j < q.hours; ++j) s += temps->at(hour_of(dd, j), z);
-        return s / double(q.hours * static_cast<std::int64_t>(cdays.size()));
-      };
-      PeriodRecord cp;  // the class
+          for (int j = 0; j < q.hours; ++j) class_hours.push_back(hour_of(dd, j));
+        temps->add_sums(class_hours.data(), class_hours.size(), class_depths.data(), n_depths, class_sums.data());
+      } else {
+        for (const std::int64_t dd : cdays)
+          for (std::size_t kk = 0; kk < n_depths; ++kk) class_sums[kk] += day_sum(dd, per)[kk];
+      }
+      const double class_hours_n = double(q.hours * static_cast<std::int64_t>(cdays.size()));
       const State& s = trial;  // the state at the start of the class
       cp.temperature_C.assign(n, kNaN);
       // Asphalt moduli: master curve at the period temperature and loading time, damage, aging.
       for (std::size_t a = 0; a < A; ++a) {
-        T[a] = period_mean(z_third[a]);
-        const double lt = materials::pavement_loading_time_s(z_third[a], tr.speed_m_per_s);
-        const auto& mc = layers[a].spec.asphalt.master_curve;
+        T[a] = class_sums[a] / class_hours_n;
         const double f = layers[a].modulus_factor * rec.aging_factor[a];
-        Ei[a] = f * mc.modulus_MPa(T[a], lt, 0.0);
-        E[a] = f * mc.modulus_MPa(T[a], lt, s.damage[a]);
+        double intact = 0.0, damaged = 0.0;
+        layers[a].spec.asphalt.master_curve.moduli_MPa(T[a], log10_lt[a], log10_eta_ref[a], s.damage[a], intact, damaged);
+        Ei[a] = f * intact;
+        E[a] = f * damaged;
         cp.temperature_C[a] = T[a];
       }
-      for (std::size_t j = 0; j < sublayers.size(); ++j) T_sub[j] = period_mean(sublayers[j].z_mid_m);
+      for (std::size_t j = 0; j < sublayers.size(); ++j) T_sub[j] = class_sums[A + j] / class_hours_n;
       const double day_trucks = inc_trucks * wc;  // the class's trucks of the increment; the period takes its shares
       double esal = 0.0;  // the class's ESAL (traffic does not depend on the state)
       for (std::size_t g = 0; g < G; ++g)
         for (std::size_t b = 0; b < tr.groups[g].brackets.size(); ++b)
           esal += day_trucks * passes[per][g] * tr.groups[g].brackets[b].share * esal_pass[g][b];
-      const double esal_k = p.numerics.interface_esal_at_middle ? s.esal + 0.5 * esal : s.esal;
+      // A class of days_per_class sits at its days' mean day: the seasonal factors of that day and
+      // the interfaces at the cumulative ESAL there (in time, not in the order the classes run).
+      double esal_k = p.numerics.interface_esal_at_middle ? s.esal + 0.5 * esal : s.esal;
+      if (n_classes < 0) {
+        double m = 0.0;
+        for (const std::int64_t dd : cdays) m += double(dd);
+        const double t = m / double(cdays.size()) + 0.5;  // days from the start of the life
+        const int doy = day_of_year(civil_from_days(start_day + static_cast<std::int64_t>(t)));
+        for (std::size_t i = A; i < n; ++i) cur.seasonal[i] = materials::seasonal_factor(layers[i].seasonal, doy);
+        esal_k = cur.esal0 + tr.trucks_between(double(d0) / 365.0, t / 365.0, daily0) * tr.esal_per_truck();
+      }
       for (std::size_t i = 0; i + 1 < n; ++i) {
         k[i] = materials::interface_k(layers[i].spec.interface_below, esal_k);
         bond[i] = materials::bond_degree(k[i], set.full_slip_Pa_per_m, set.full_bond_Pa_per_m);
@@ -599,7 +668,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         rec.E_min_MPa[i] = std::min(rec.E_min_MPa[i], E[i]);
         rec.E_max_MPa[i] = std::max(rec.E_max_MPa[i], E[i]);
       }
-      const std::vector<double> E_unbound_40 = E;
+      E_unbound_40 = E;
       // The reference structures (unbound moduli at each reference load), solved on the team.
       for (std::size_t r = 0; r < R; ++r) {
         unbound(r + 1);
@@ -746,7 +815,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
           nsum += passes_g * pass_weight[g];
         }
         if (!(nsum > 0.0)) continue;
-        const auto coef = materials::tseng_lytton_coefficients(law, E_unbound_40[u.layer] * 1e6);
+        const auto coef = law.water_content_percent ? tl_fixed[j] : materials::tseng_lytton_coefficients(law, E_unbound_40[u.layer] * 1e6);
         const double asym = u.subgrade ? materials::subgrade_rut_asymptote_m(law, coef, e_top / nsum, e_2 / nsum)
                                        : materials::granular_rut_asymptote_m(law, coef, e_top / nsum, h[u.layer]);
         const double d1 = materials::tseng_lytton_rut_after(asym, coef, s.delta_m[j], nsum);

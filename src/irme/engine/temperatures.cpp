@@ -12,6 +12,12 @@ double HourlyTemperatures::mean(std::int64_t first, int count, double depth_m) c
   return s / double(count);
 }
 
+void HourlyTemperatures::add_sums(const std::int64_t* hours, std::size_t count, const double* depths, std::size_t n_depths,
+                                  double* sums) const {
+  for (std::size_t k = 0; k < n_depths; ++k)
+    for (std::size_t i = 0; i < count; ++i) sums[k] += at(hours[i], depths[k]);
+}
+
 HourlyTemperatures::YearSummary HourlyTemperatures::first_year(double depth_m) const {
   const std::int64_t n = std::min<std::int64_t>(8760, hours());
   double sum = 0.0, lowest = std::numeric_limits<double>::infinity();

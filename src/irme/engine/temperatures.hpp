@@ -25,6 +25,10 @@ class HourlyTemperatures {
   virtual bool has(std::int64_t hour) const { return hour >= 0 && hour < hours(); }
   // Mean over hours first, first+1, ..., first+count-1.
   double mean(std::int64_t first, int count, double depth_m) const;
+  // sums[k] += Σ_i at(hours[i], depths[k]), adding in the order of `hours` (a source may answer
+  // faster, with the same sums to the last bit).
+  virtual void add_sums(const std::int64_t* hours, std::size_t count, const double* depths, std::size_t n_depths,
+                        double* sums) const;
 
   // The first year (hours 0 .. min(8760, hours()) − 1) at `depth_m`: its mean temperature and a
   // temperature no warmer than its coldest hour (°C). This scans every hour (the coldest is then

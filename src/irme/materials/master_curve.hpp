@@ -90,6 +90,16 @@ struct MasterCurve {
     return std::pow(10.0, materials::log10_modulus_MPa(delta, alpha, beta, gamma,
                                                        log10_reduced_time(temperature_C, loading_time_s), damage));
   }
+  // The intact and the damaged modulus (MPa) at one condition, each to the last bit what
+  // modulus_MPa gives (the reduced time computed once).
+  // Given log10 of the loading time and the log10 viscosity at the reference temperature
+  // (log10_viscosity_cP(A, VTS, reference_temperature_C)), computed once by a caller.
+  void moduli_MPa(double temperature_C, double log10_loading_time_s, double log10_viscosity_ref, double damage, double& intact,
+                  double& damaged) const {
+    const double log10_tr = log10_loading_time_s - aT * (log10_viscosity_cP(A, VTS, temperature_C) - log10_viscosity_ref);
+    intact = std::pow(10.0, materials::log10_modulus_MPa(delta, alpha, beta, gamma, log10_tr, 0.0));
+    damaged = std::pow(10.0, materials::log10_modulus_MPa(delta, alpha, beta, gamma, log10_tr, damage));
+  }
   // log10 of the intact modulus (MPa) and the damage sensitivity at one condition: at fixed
   // temperature and loading time, log10 E(ω) = log10 Ei − span·ω with span = α/(1+exp(β+γ·log10 tr)).
   double log10_intact_modulus_MPa(double temperature_C, double loading_time_s) const {

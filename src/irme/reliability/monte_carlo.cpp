@@ -73,7 +73,7 @@ MonteCarloResult run_monte_carlo(const design::DesignProject& project, const Var
                                  const MonteCarloOptions& options) {
   if (options.realisations <= 0) throw InputError("--realisations", fmt::format("must be > 0 for a Monte Carlo run, got {}", options.realisations));
   MonteCarloResult out;
-  const auto temperatures = design::precompute_temperatures(project);
+  const auto temperatures = design::precompute_temperatures(project, {}, true);
   design::DesignRunOptions ro;
   ro.temperatures = temperatures;
   ro.grids = std::make_shared<design::SharedGrids>();  // the mean run's grids, the weights of all runs
