@@ -123,6 +123,21 @@ TEST(ClimateInputs, CalendarAndDepthInterpolation) {
   EXPECT_DOUBLE_EQ(hist.at_depth(0, 0.05), 25.0);
   EXPECT_DOUBLE_EQ(hist.at_depth(1, 0.2), 16.0);
   EXPECT_DOUBLE_EQ(hist.at_depth(1, 0.5), 11.0);  // constant below the deepest kept depth
+  // The batched sums add at_depth's values hour by hour, to the last bit (above, inside and below
+  // the kept depths; hours in any order; an offset).
+  const std::vector<std::int64_t> hours{1, 0, 1};
+  const std::vector<double> z{0.0, 0.05, 0.17, 0.3, 0.5};
+  std::vector<double> sums(z.size(), 0.5);
+  hist.add_at_depths(hours.data(), hours.size(), 0, z.data(), z.size(), sums.data());
+  for (std::size_t k = 0; k < z.size(); ++k) {
+    double s = 0.5;
+    for (const auto h : hours) s += hist.at_depth(static_cast<std::size_t>(h), z[k]);
+    EXPECT_EQ(sums[k], s) << z[k];
+  }
+  std::vector<double> shifted(1, 0.0);
+  const std::int64_t minus_one[] = {-1};
+  hist.add_at_depths(minus_one, 1, 1, &z[2], 1, shifted.data());
+  EXPECT_EQ(shifted[0], hist.at_depth(0, z[2]));
 }
 
 }  // namespace
