@@ -7,6 +7,7 @@
 #include <numbers>
 #include <set>
 #include <thread>
+#include <utility>
 
 #include <fmt/core.h>
 
@@ -85,6 +86,21 @@ std::int64_t period_run_hour(const DesignProject& p, std::size_t q, std::int64_t
   return (day + clock / 24) * 24 + clock % 24;
 }
 
+// Whether a project's period temperatures read every day of an increment (increment mean,
+// classes) or only its middle day.
+bool reads_every_day(const DesignProject& p) {
+  return p.time.increment_mean_temperatures || p.time.temperature_classes > 0 || p.time.days_per_class > 0;
+}
+
+// The days [first, last) of increment `inc` whose periods the run reads.
+std::pair<std::int64_t, std::int64_t> days_read(const DesignProject& p, std::size_t inc) {
+  const std::int64_t d0 = std::int64_t(inc) * p.time.increment_days;
+  const std::int64_t d1 = std::min<std::int64_t>(d0 + p.time.increment_days, p.life_days());
+  if (reads_every_day(p)) return {d0, d1};
+  const std::int64_t mid = d0 + (d1 - d0) / 2;
+  return {mid, mid + 1};
+}
+
 }  // namespace
 
 namespace {
@@ -135,7 +151,7 @@ std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const 
       if (is_asphalt(l)) asphalt_bottom += l.spec.thickness_m;
       layers.push_back(t);
     }
-    const bool every_day = p.time.increment_mean_temperatures || p.time.temperature_classes > 0 || p.time.days_per_class > 0;
+    const bool every_day = reads_every_day(p);
     // Depths every 5 mm through the asphalt and 100 mm beyond (values are interpolated in depth, so
     // realisations with other thicknesses may share the history); a run of its own that reads
     // every day keeps only the depths it reads (one third of each asphalt layer, the asphalt
@@ -167,11 +183,9 @@ std::shared_ptr<const engine::HourlyTemperatures> precompute_temperatures(const 
       if (h >= 0 && h < std::int64_t(reported)) keep[static_cast<std::size_t>(h)] = true;
     };
     for (std::size_t inc = 0; inc < p.increments(); ++inc) {
-      const std::int64_t d0 = std::int64_t(inc) * p.time.increment_days;
-      const std::int64_t d1 = std::min<std::int64_t>(d0 + p.time.increment_days, p.life_days());
-      const std::int64_t mid = d0 + (d1 - d0) / 2;
+      const auto [first, last] = days_read(p, inc);
       for (std::size_t q = 0; q < p.time.periods.size(); ++q)
-        for (std::int64_t dd = every_day ? d0 : mid; dd < (every_day ? d1 : mid + 1); ++dd)
+        for (std::int64_t dd = first; dd < last; ++dd)
           for (int j = 0; j < p.time.periods[q].hours; ++j) keep_hour(period_run_hour(p, q, dd, j));
     }
     climate::WindowStatistics first_year;
@@ -469,28 +483,29 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
   }
   // The depths of a class's temperatures (one third of each asphalt layer, then the sublayers)
   // and the run hour of period q's hour j on day dd.
-  std::vector<double> class_depths(z_third), class_sums;
+  std::vector<double> class_depths(z_third), class_sums, class_seasonal;
   for (const auto& sl : sublayers) class_depths.push_back(sl.z_mid_m);
-  std::vector<std::int64_t> class_hours;
   const auto checked_hour = [&](std::size_t qq, std::int64_t dd, int j) {
     const std::int64_t hr = period_run_hour(p, qq, dd, j);
     if (hr >= temps->hours())
       throw InputError("/temperature", fmt::format("the temperatures end at hour {}, the run needs hour {}", temps->hours() - 1, hr));
     return hr;
   };
-  // Rules that read every day: each day's sums over each period's hours at the class depths,
-  // [(day·periods + q)·depths + k], read from the source once (a Monte Carlo's shared history is
-  // large: its rows are read once, not once per rank and class).
+  // Each day's sums over each period's hours at the class depths, [(day·periods + q)·depths + k],
+  // for the days the run reads (every day, or each increment's middle day), read from the source
+  // once (a Monte Carlo's shared history is large: its rows are read once, not once per rank and
+  // class); a class adds its days' sums.
   const std::size_t n_periods = p.time.periods.size(), n_depths = class_depths.size();
-  std::vector<double> day_sums;
+  std::vector<double> day_sums(std::size_t(p.life_days()) * n_periods * n_depths, 0.0);
   const auto day_sum = [&](std::int64_t dd, std::size_t qq) { return &day_sums[(std::size_t(dd) * n_periods + qq) * n_depths]; };
-  if (n_classes != 0) {
-    day_sums.assign(std::size_t(p.life_days()) * n_periods * n_depths, 0.0);
-    for (std::int64_t dd = 0; dd < p.life_days(); ++dd)
+  std::vector<std::int64_t> hours;
+  for (std::size_t inc = 0; inc < p.increments(); ++inc) {
+    const auto [first, last] = days_read(p, inc);
+    for (std::int64_t dd = first; dd < last; ++dd)
       for (std::size_t qq = 0; qq < n_periods; ++qq) {
-        class_hours.clear();
-        for (int j = 0; j < p.time.periods[qq].hours; ++j) class_hours.push_back(checked_hour(qq, dd, j));
-        temps->add_sums(class_hours.data(), class_hours.size(), class_depths.data(), n_depths, day_sum(dd, qq));
+        hours.clear();
+        for (int j = 0; j < p.time.periods[qq].hours; ++j) hours.push_back(checked_hour(qq, dd, j));
+        temps->add_sums(hours.data(), hours.size(), class_depths.data(), n_depths, day_sum(dd, qq));
       }
   }
   const double inf = std::numeric_limits<double>::infinity();
@@ -551,7 +566,6 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
     const std::int64_t d0 = cur.d0, d1 = cur.d1, mid = cur.mid;
     const double inc_trucks = cur.trucks;
     const auto& q = periods[per];
-    const auto hour_of = [&](std::int64_t dd, int j) { return checked_hour(per, dd, j); };
     // The classes' days, each class in day order: the representative day; every day of the
     // increment; or the days ranked by the period's mean temperature at one third of the top
     // asphalt layer (ties by day) and cut into C runs of ⌊c·N/C⌋ … ⌊(c+1)·N/C⌋ − 1, coldest first.
@@ -603,15 +617,8 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
       };
       // The period's mean temperatures over the class's days at the class depths.
       class_sums.assign(n_depths, 0.0);
-      if (n_classes == 0) {
-        class_hours.clear();
-        for (const std::int64_t dd : cdays)
-          for (int j = 0; j < q.hours; ++j) class_hours.push_back(hour_of(dd, j));
-        temps->add_sums(class_hours.data(), class_hours.size(), class_depths.data(), n_depths, class_sums.data());
-      } else {
-        for (const std::int64_t dd : cdays)
-          for (std::size_t kk = 0; kk < n_depths; ++kk) class_sums[kk] += day_sum(dd, per)[kk];
-      }
+      for (const std::int64_t dd : cdays)
+        for (std::size_t kk = 0; kk < n_depths; ++kk) class_sums[kk] += day_sum(dd, per)[kk];
       const double class_hours_n = double(q.hours * static_cast<std::int64_t>(cdays.size()));
       const State& s = trial;  // the state at the start of the class
       cp.temperature_C.assign(n, kNaN);
@@ -634,12 +641,13 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
       // A class of days_per_class sits at its days' mean day: the seasonal factors of that day and
       // the interfaces at the cumulative ESAL there (in time, not in the order the classes run).
       double esal_k = p.numerics.interface_esal_at_middle ? s.esal + 0.5 * esal : s.esal;
+      class_seasonal = cur.seasonal;
       if (n_classes < 0) {
         double m = 0.0;
         for (const std::int64_t dd : cdays) m += double(dd);
         const double t = m / double(cdays.size()) + 0.5;  // days from the start of the life
         const int doy = day_of_year(civil_from_days(start_day + static_cast<std::int64_t>(t)));
-        for (std::size_t i = A; i < n; ++i) cur.seasonal[i] = materials::seasonal_factor(layers[i].seasonal, doy);
+        for (std::size_t i = A; i < n; ++i) class_seasonal[i] = materials::seasonal_factor(layers[i].seasonal, doy);
         esal_k = cur.esal0 + tr.trucks_between(double(d0) / 365.0, t / 365.0, daily0) * tr.esal_per_truck();
       }
       for (std::size_t i = 0; i + 1 < n; ++i) {
@@ -651,7 +659,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
       const auto unbound_into = [&](std::vector<double>& Ev, std::size_t load) {
         for (std::size_t i = A; i < n; ++i) {
           const double S = materials::bending_stiffness_Nmm(h, Ev, bond, i);
-          Ev[i] = materials::unbound_modulus_MPa_at(layers[i].spec.unbound, S, load_factor[load][i]) * cur.seasonal[i];
+          Ev[i] = materials::unbound_modulus_MPa_at(layers[i].spec.unbound, S, load_factor[load][i]) * class_seasonal[i];
           if (!std::isfinite(Ev[i]) || !(Ev[i] > 0.0))
             throw engine::StepFailure(fmt::format("the modulus of layer \"{}\" is {} MPa", layers[i].spec.name, Ev[i]));
         }

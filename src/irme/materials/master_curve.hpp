@@ -51,12 +51,20 @@ T log10_viscosity_cP(const T& A, const T& VTS, double temperature_C) {
   return pow(T(10.0), A + VTS * log10(temperature_C + 273.15));
 }
 
+// log10 of the reduced time tr (s) from the log10 viscosities at the temperature and at the
+// reference temperature.
+template <class T>
+T log10_reduced_time_of_viscosity(const T& log10_loading_time_s, const T& aT, const T& log10_viscosity,
+                                  const T& log10_viscosity_ref) {
+  return log10_loading_time_s - aT * (log10_viscosity - log10_viscosity_ref);
+}
+
 // log10 of the reduced time tr (s).
 template <class T>
 T log10_reduced_time(const T& log10_loading_time_s, const T& aT, const T& A, const T& VTS,
                      double temperature_C, double reference_temperature_C) {
-  return log10_loading_time_s -
-         aT * (log10_viscosity_cP(A, VTS, temperature_C) - log10_viscosity_cP(A, VTS, reference_temperature_C));
+  return log10_reduced_time_of_viscosity(log10_loading_time_s, aT, log10_viscosity_cP(A, VTS, temperature_C),
+                                         log10_viscosity_cP(A, VTS, reference_temperature_C));
 }
 
 // log10 E (MPa) of the damaged master curve at reduced time tr; damage ω in [0, 1).
@@ -96,7 +104,8 @@ struct MasterCurve {
   // (log10_viscosity_cP(A, VTS, reference_temperature_C)), computed once by a caller.
   void moduli_MPa(double temperature_C, double log10_loading_time_s, double log10_viscosity_ref, double damage, double& intact,
                   double& damaged) const {
-    const double log10_tr = log10_loading_time_s - aT * (log10_viscosity_cP(A, VTS, temperature_C) - log10_viscosity_ref);
+    const double log10_tr =
+        materials::log10_reduced_time_of_viscosity(log10_loading_time_s, aT, log10_viscosity_cP(A, VTS, temperature_C), log10_viscosity_ref);
     intact = std::pow(10.0, materials::log10_modulus_MPa(delta, alpha, beta, gamma, log10_tr, 0.0));
     damaged = std::pow(10.0, materials::log10_modulus_MPa(delta, alpha, beta, gamma, log10_tr, damage));
   }
