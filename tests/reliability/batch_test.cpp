@@ -113,11 +113,10 @@ TEST_F(BatchTest, ResumeRedoesOnlyTheRowsNotDone) {
   o.outdir = dir_ / "cut";
   rl::prepare_batch(m, o);
   for (std::size_t i : {0u, 4u}) {
-    const auto r = rl::execute_row(m, i, fake);
-    rl::store_row_outputs(m, i, r, o);
+    const auto r = rl::run_row(m, i, fake, o);
     rl::record_row(i, rl::results_line(m.rows[i].id, r), o);
   }
-  rl::store_row_outputs(m, 5, rl::execute_row(m, 5, fake), o);
+  rl::run_row(m, 5, fake, o);
   fs::create_directories(o.outdir / ".irme-batch" / "tmp" / "row-7");
   std::ofstream(o.outdir / ".irme-batch" / "tmp" / "row-7" / "out.txt") << "half";
   std::ofstream(o.outdir / "r5" / "stale.txt") << "from the killed attempt";

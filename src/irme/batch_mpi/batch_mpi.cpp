@@ -107,13 +107,7 @@ MpiOutcome run_batch_mpi(const Manifest& m, const BatchOptions& o, const RowRunn
     const std::string msg = recv_text(0, st.MPI_TAG, &st);
     if (st.MPI_TAG == kStop) break;
     const std::size_t i = std::stoul(msg);
-    RowResult r = execute_row(m, i, runner);
-    try {
-      store_row_outputs(m, i, r, o);
-    } catch (const std::exception& e) {
-      r.status = "failed";
-      r.message = std::string("writing the outputs: ") + e.what();
-    }
+    const RowResult r = run_row(m, i, runner, o);
     send_text(std::to_string(i) + "\n" + results_line(m.rows[i].id, r), 0, kResult);
   }
   return out;

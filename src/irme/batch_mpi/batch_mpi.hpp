@@ -5,7 +5,7 @@
 // rows not done one at a time to whichever rank asks (dynamic assignment), and records each
 // row's results line when its rank reports that the row's folder is in place; it assembles
 // results.csv at the end, so the file is byte-identical to the serial run's for any number of
-// ranks. Ranks 1..R−1 run rows (execute_row, store_row_outputs). With one rank it is the serial
+// ranks. Ranks 1..R−1 run rows (run_row). With one rank it is the serial
 // driver. MPI_Init is only called here, and only when launched_by_mpi() is true: a plain `irme`
 // never touches MPI.
 #pragma once

@@ -168,6 +168,8 @@ std::vector<std::size_t> prepare_batch(const Manifest& m, const BatchOptions& o)
   return pending;
 }
 
+namespace {
+
 RowResult execute_row(const Manifest& m, std::size_t i, const RowRunner& runner) {
   const ManifestRow& row = m.rows[i];
   RowResult bad;
@@ -205,6 +207,19 @@ void store_row_outputs(const Manifest& m, std::size_t i, const RowResult& r, con
   fs::rename(tmp, final_dir);
 }
 
+}  // namespace
+
+RowResult run_row(const Manifest& m, std::size_t i, const RowRunner& runner, const BatchOptions& o) {
+  RowResult r = execute_row(m, i, runner);
+  try {
+    store_row_outputs(m, i, r, o);
+  } catch (const std::exception& e) {
+    r.status = "failed";
+    r.message = std::string("writing the outputs: ") + e.what();
+  }
+  return r;
+}
+
 void record_row(std::size_t i, const std::string& line, const BatchOptions& o) {
   io::write_file_atomically(record_path(o, i), line);
 }
@@ -233,13 +248,7 @@ BatchSummary run_batch(const Manifest& m, const BatchOptions& o, const RowRunner
   std::size_t finished = m.rows.size() - pending.size();
   parallel_map(pending.size(), o.threads, [&](std::size_t k) {
     const std::size_t i = pending[k];
-    RowResult r = execute_row(m, i, runner);
-    try {
-      store_row_outputs(m, i, r, o);
-    } catch (const std::exception& e) {
-      r.status = "failed";
-      r.message = std::string("writing the outputs: ") + e.what();
-    }
+    const RowResult r = run_row(m, i, runner, o);
     record_row(i, results_line(m.rows[i].id, r), o);
     if (o.log) {
       const std::lock_guard<std::mutex> lock(log_mutex);

@@ -89,12 +89,11 @@ struct BatchSummary {
 // Returns the rows (indices) still to do.
 std::vector<std::size_t> prepare_batch(const Manifest& m, const BatchOptions& o);
 
-// Runs row i: validates its id (and duplicates, against the rows before it), then the runner;
-// an InputError becomes "input-error", any other exception "failed".
-RowResult execute_row(const Manifest& m, std::size_t i, const RowRunner& runner);
-
-// Puts row i's files in place (OUTDIR/<id>/, whole) — the worker's part.
-void store_row_outputs(const Manifest& m, std::size_t i, const RowResult& r, const BatchOptions& o);
+// Runs row i and puts its files in place (OUTDIR/<id>/, whole) — the worker's part. The row's id
+// is checked first (and against the rows before it for duplicates), then the runner runs; an
+// InputError becomes "input-error", any other exception, or a failure to write the files,
+// "failed" with the message.
+RowResult run_row(const Manifest& m, std::size_t i, const RowRunner& runner, const BatchOptions& o);
 
 // Records row i as done with its results line — the coordinator's part.
 void record_row(std::size_t i, const std::string& line, const BatchOptions& o);
