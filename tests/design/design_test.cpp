@@ -413,6 +413,39 @@ TEST(DesignClassesOfDays, AnIncrementOfNDaysHasCeilNOverDClasses) {
   EXPECT_EQ(whole.solves, mean.solves);
 }
 
+// periods.csv's increments are the state's: over every increment the periods' damage and rut
+// increments add up to the change of the committed damage and rut (per layer), with one class per
+// period and with classes of days; a group without passes has zero critical strains.
+TEST(DesignRecords, PeriodIncrementsAddUpToTheCommittedChange) {
+  for (const json& rule : {json("middle_day"), json{{"days_per_class", 7}}}) {
+    json d = design_json(1.0, 30);
+    d["time"]["period_temperatures"] = rule;
+    d["traffic"]["groups"][3]["per_truck"] = 0;
+    const auto r = irme::design::run_design(irme::design::parse_design_project(d, "."));
+    ASSERT_TRUE(r.usable) << r.message;
+    const std::size_t n = r.increments.front().damage.size();
+    std::vector<double> damage(n, 0.0), rut(n, 0.0);
+    std::size_t q = 0;
+    for (std::size_t i = 0; i < r.increments.size(); ++i) {
+      for (; q < r.periods.size() && r.periods[q].increment == i + 1; ++q) {
+        for (std::size_t l = 0; l < n; ++l) {
+          damage[l] += r.periods[q].damage_increment[l];
+          rut[l] += r.periods[q].rut_increment_m[l];
+          for (const double e : r.periods[q].critical_microstrain[l]) EXPECT_TRUE(std::isfinite(e)) << rule.dump() << " " << l;
+          EXPECT_EQ(r.periods[q].critical_microstrain[l][3], 0.0) << rule.dump() << " layer " << l;
+        }
+      }
+      for (std::size_t l = 0; l < n; ++l) {
+        EXPECT_NEAR(damage[l], r.increments[i].damage[l], 1e-12 + 1e-12 * r.increments[i].damage[l]) << rule.dump() << " " << i;
+        EXPECT_NEAR(rut[l], r.increments[i].rut_m[l], 1e-15 + 1e-12 * r.increments[i].rut_m[l]) << rule.dump() << " " << i << " " << l;
+      }
+    }
+    EXPECT_EQ(q, r.periods.size());
+    EXPECT_GT(r.increments.back().rut_m[0], 1e-3);  // the asphalt and the unbound layers rut
+    EXPECT_GT(r.increments.back().rut_m[2], 1e-5);
+  }
+}
+
 TEST(DesignTemperatureClasses, ClassesAreReadStrictly) {
   json d = design_json(1.0, 30);
   d["time"]["period_temperatures"] = {{"classes", 3}};

@@ -620,7 +620,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
       for (const std::int64_t dd : cdays)
         for (std::size_t kk = 0; kk < n_depths; ++kk) class_sums[kk] += day_sum(dd, per)[kk];
       const double class_hours_n = double(q.hours * static_cast<std::int64_t>(cdays.size()));
-      const State& s = trial;  // the state at the start of the class
+      const State& s = trial;  // the state at the start of the class (an alias: each quantity is read before the trial takes its new value)
       cp.temperature_C.assign(n, kNaN);
       // Asphalt moduli: master curve at the period temperature and loading time, damage, aging.
       for (std::size_t a = 0; a < A; ++a) {
@@ -802,8 +802,8 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
           N_eq += passes_g * terms[g].rut[j];
         }
         const double e1 = materials::mepdg_asphalt_plastic_strain_after(law, sl.kz, kRutReferenceStrain, T_sub[j], s.eps_p[j], N_eq);
+        cp.rut_increment_m[sl.layer] += (e1 - s.eps_p[j]) * sl.thickness_m;  // before the trial (= s) takes e1
         trial.eps_p[j] = e1;
-        cp.rut_increment_m[sl.layer] += (e1 - s.eps_p[j]) * sl.thickness_m;
       }
       // Unbound rutting (Tseng–Lytton, strain hardening): the period's loads as one block at their
       // repetition-weighted mean resilient strain.
@@ -814,7 +814,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         for (std::size_t g = 0; g < G; ++g) {
           const double passes_g = group_passes[g];
           if (!(passes_g > 0.0)) {
-            cp.critical_microstrain[u.layer][g] = -inf;
+            cp.critical_microstrain[u.layer][g] = 0.0;  // as the asphalt layers': no pass, no strain
             continue;
           }
           cp.critical_microstrain[u.layer][g] = terms[g].unbound_critical[j];
@@ -827,8 +827,8 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         const double asym = u.subgrade ? materials::subgrade_rut_asymptote_m(law, coef, e_top / nsum, e_2 / nsum)
                                        : materials::granular_rut_asymptote_m(law, coef, e_top / nsum, h[u.layer]);
         const double d1 = materials::tseng_lytton_rut_after(asym, coef, s.delta_m[j], nsum);
-        trial.delta_m[j] = d1;
         cp.rut_increment_m[u.layer] += d1 - s.delta_m[j];
+        trial.delta_m[j] = d1;
       }
       trial.esal += esal;
       // Checks; the class's result is the next class's (period's) start.
