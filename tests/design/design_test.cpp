@@ -446,6 +446,24 @@ TEST(DesignRecords, PeriodIncrementsAddUpToTheCommittedChange) {
   }
 }
 
+// A subgrade so soft that its water content estimated from the modulus (Tseng–Lytton, with a
+// groundwater depth) leaves the law's range stops the run where it happens, naming the layer and
+// the water content, instead of keeping the rut (the law's ρ overflowed at about 96 %).
+TEST(DesignRutting, AWaterContentOutsideTheLawsRangeStopsTheRun) {
+  json d = design_json(0.2, 30);
+  d["layers"][4]["E0"] = "1 MPa";
+  d["layers"][4]["rutting"] = {{"model", "tseng_lytton"}, {"kind", "subgrade"}, {"groundwater_depth", "3 m"}};
+  const auto r = irme::design::run_design(irme::design::parse_design_project(d, "."));
+  EXPECT_FALSE(r.usable);
+  EXPECT_TRUE(r.increments.empty());
+  EXPECT_NE(r.message.find("increment 1"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("the rutting of layer \"SG\": the water content"), std::string::npos) << r.message;
+  d["layers"][4]["E0"] = "70 MPa";  // the same law on a normal subgrade runs and ruts
+  const auto ok = irme::design::run_design(irme::design::parse_design_project(d, "."));
+  ASSERT_TRUE(ok.usable) << ok.message;
+  EXPECT_GT(ok.increments.back().rut_m[4], 0.0);
+}
+
 TEST(DesignTemperatureClasses, ClassesAreReadStrictly) {
   json d = design_json(1.0, 30);
   d["time"]["period_temperatures"] = {{"classes", 3}};

@@ -171,6 +171,30 @@ TEST(TsengLytton, CoefficientsMatchTheSpec) {
   EXPECT_GT(tseng_lytton_water_content_percent(c, 40e6, 1.0), tseng_lytton_water_content_percent(c, 250e6, 1.0));
 }
 
+// The law is evaluated for water contents in (0, 80] %: there its coefficients are finite (ρ
+// ≈ 1e149 at 80 %); beyond, ρ overflows at about 96 % and the rut would silently stop. Outside
+// the range, directly or estimated from a soft modulus, it is a domain_error giving the value
+// (and the modulus and depth of the estimate); the reader refuses such a given water content
+// (RuttingReaders.ReadAndRefuse).
+TEST(TsengLytton, WaterContentOutsideTheLawsRangeIsRefused) {
+  const TsengLyttonConstants c;
+  const TsengLyttonCoefficients at80 = tseng_lytton_coefficients(c, kTsengLyttonMaxWaterContentPercent);
+  EXPECT_TRUE(std::isfinite(at80.rho) && std::isfinite(at80.eps0_over_epsr));
+  EXPECT_GT(at80.rho, 1e140);
+  const double beta97 = std::pow(10.0, -0.61119 - 0.017638 * 97.0);
+  EXPECT_FALSE(std::isfinite(1e9 * std::pow(std::log(0.15 / 20.0) / (1.0 - std::pow(1e9, beta97)), 1.0 / beta97)));
+  for (double Wc : {0.0, -5.0, 80.5, 97.0, std::nan("")}) EXPECT_THROW(tseng_lytton_coefficients(c, Wc), std::domain_error) << Wc;
+  UnboundRuttingModel m;
+  m.groundwater_depth_m = 3.0;
+  ASSERT_GT(tseng_lytton_water_content_percent(c, 1e6, 3.0), 100.0);
+  try {
+    tseng_lytton_coefficients(m, 1e6);
+    ADD_FAILURE() << "no error";
+  } catch (const std::domain_error& e) {
+    EXPECT_NE(std::string(e.what()).find("modulus 1 MPa and the groundwater depth 3 m"), std::string::npos) << e.what();
+  }
+}
+
 TEST(TsengLytton, TendsToTheAsymptoteAsNGrows) {
   UnboundRuttingModel m;
   m.groundwater_depth_m = 3.0;
@@ -304,6 +328,10 @@ TEST(RuttingReaders, ReadAndRefuse) {
             "/r/kind");
   EXPECT_EQ(error_where([] {
               read_unbound_rutting(json::parse(R"({"model": "tseng_lytton", "water_content_percent": 120})"), "/r");
+            }),
+            "/r/water_content_percent");
+  EXPECT_EQ(error_where([] {
+              read_unbound_rutting(json::parse(R"({"model": "tseng_lytton", "water_content_percent": 81})"), "/r");
             }),
             "/r/water_content_percent");
 }

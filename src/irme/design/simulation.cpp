@@ -479,7 +479,12 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
   std::vector<materials::TsengLyttonCoefficients> tl_fixed(unbound_ruts.size());
   for (std::size_t j = 0; j < unbound_ruts.size(); ++j) {
     const auto& law = *layers[unbound_ruts[j].layer].unbound_rutting;
-    if (law.water_content_percent) tl_fixed[j] = materials::tseng_lytton_coefficients(law, 0.0);
+    if (!law.water_content_percent) continue;
+    try {
+      tl_fixed[j] = materials::tseng_lytton_coefficients(law, 0.0);
+    } catch (const std::domain_error& e) {  // the water content is checked on reading: the constants
+      throw InputError(fmt::format("/layers/{}/rutting", unbound_ruts[j].layer), e.what());
+    }
   }
   // The depths of a class's temperatures (one third of each asphalt layer, then the sublayers)
   // and the run hour of period q's hour j on day dd.
@@ -823,10 +828,18 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
           nsum += passes_g * pass_weight[g];
         }
         if (!(nsum > 0.0)) continue;
-        const auto coef = law.water_content_percent ? tl_fixed[j] : materials::tseng_lytton_coefficients(law, E_unbound_40[u.layer] * 1e6);
+        materials::TsengLyttonCoefficients coef;
+        try {
+          coef = law.water_content_percent ? tl_fixed[j] : materials::tseng_lytton_coefficients(law, E_unbound_40[u.layer] * 1e6);
+        } catch (const std::domain_error& e) {
+          throw engine::StepFailure(fmt::format("the rutting of layer \"{}\": {}", layers[u.layer].spec.name, e.what()));
+        }
         const double asym = u.subgrade ? materials::subgrade_rut_asymptote_m(law, coef, e_top / nsum, e_2 / nsum)
                                        : materials::granular_rut_asymptote_m(law, coef, e_top / nsum, h[u.layer]);
         const double d1 = materials::tseng_lytton_rut_after(asym, coef, s.delta_m[j], nsum);
+        if (!std::isfinite(asym) || !std::isfinite(d1))
+          throw engine::StepFailure(fmt::format("the permanent deformation of layer \"{}\" is {} m (its asymptote {} m)",
+                                                layers[u.layer].spec.name, d1, asym));
         cp.rut_increment_m[u.layer] += d1 - s.delta_m[j];
         trial.delta_m[j] = d1;
       }

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include <fmt/core.h>
+
 #include "irme/core/error.hpp"
 #include "irme/io/json_input.hpp"
 #include "irme/materials/detail/model_constants.hpp"
@@ -13,7 +15,8 @@ namespace irme::materials {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-}
+std::string num(double v) { return detail::number_text(v); }
+}  // namespace
 
 // ======================================= asphalt =================================================
 
@@ -89,12 +92,20 @@ double tseng_lytton_water_content_percent(const TsengLyttonConstants& c, double 
 }
 
 TsengLyttonCoefficients tseng_lytton_coefficients(const TsengLyttonConstants& c, double Wc) {
+  if (!(Wc > 0.0 && Wc <= kTsengLyttonMaxWaterContentPercent))
+    throw std::domain_error(fmt::format("the water content {:.6g} % is outside the Tseng-Lytton law's range (0, {:g}] %", Wc,
+                                        kTsengLyttonMaxWaterContentPercent));
   TsengLyttonCoefficients k;
   k.water_content_percent = Wc;
   k.beta = std::pow(10.0, c.log_beta_0 + c.log_beta_Wc * Wc);
   const double C0 = std::log(c.a1 / c.a9);
   k.rho = 1e9 * std::pow(C0 / (1.0 - std::pow(1e9, k.beta)), 1.0 / k.beta);
   k.eps0_over_epsr = 0.5 * (std::exp(std::pow(k.rho, k.beta)) * c.a1 + std::exp(std::pow(k.rho / 1e9, k.beta)) * c.a9);
+  for (const double v : {k.beta, k.rho, k.eps0_over_epsr})
+    if (!(std::isfinite(v) && v > 0.0))
+      throw std::domain_error(fmt::format("the Tseng-Lytton coefficients at the water content {:.6g} % are not finite and positive "
+                                          "(beta {:.6g}, rho {:.6g}, eps0/eps_r {:.6g})",
+                                          Wc, k.beta, k.rho, k.eps0_over_epsr));
   return k;
 }
 
@@ -103,8 +114,13 @@ TsengLyttonCoefficients tseng_lytton_coefficients(const UnboundRuttingModel& m, 
   if (!m.groundwater_depth_m) {
     throw std::invalid_argument("tseng_lytton_coefficients: neither a water content nor a groundwater depth");
   }
-  return tseng_lytton_coefficients(m.constants,
-                                   tseng_lytton_water_content_percent(m.constants, modulus_Pa, *m.groundwater_depth_m));
+  const double Wc = tseng_lytton_water_content_percent(m.constants, modulus_Pa, *m.groundwater_depth_m);
+  try {
+    return tseng_lytton_coefficients(m.constants, Wc);
+  } catch (const std::domain_error& e) {
+    throw std::domain_error(fmt::format("{} (estimated from the modulus {:.6g} MPa and the groundwater depth {:.6g} m)", e.what(),
+                                        modulus_Pa * 1e-6, *m.groundwater_depth_m));
+  }
 }
 
 double subgrade_strain_integral_m(double top, double below, double H, double d) {
@@ -135,9 +151,11 @@ double tseng_lytton_equivalent_repetitions(double asymptote_m, const TsengLytton
 }
 
 double tseng_lytton_rut_after(double asymptote_m, const TsengLyttonCoefficients& k, double rut_m, double repetitions) {
+  if (std::isnan(asymptote_m)) return asymptote_m;  // a NaN is passed on, never hidden by the comparisons
   if (!(repetitions > 0.0) || !(asymptote_m > rut_m)) return rut_m;
   const double n_eq = tseng_lytton_equivalent_repetitions(asymptote_m, k, rut_m);
-  return std::max(rut_m, asymptote_m * tseng_lytton_fraction(k.rho, k.beta, n_eq + repetitions));
+  const double next = asymptote_m * tseng_lytton_fraction(k.rho, k.beta, n_eq + repetitions);
+  return std::isnan(next) ? next : std::max(rut_m, next);
 }
 
 // ======================================= reading =================================================
@@ -147,7 +165,6 @@ namespace {
 using nlohmann::json;
 
 using detail::constants_object;
-std::string num(double v) { return detail::number_text(v); }
 
 
 template <class Reader>
@@ -266,8 +283,9 @@ UnboundRuttingModel read_unbound_rutting(const json& value, const std::string& w
     m.groundwater_depth_m = *g;
   }
   if (auto w = io::optional_number(value, "water_content_percent", where)) {
-    if (!(*w > 0.0 && *w < 100.0)) {
-      throw InputError(io::child_pointer(where, "water_content_percent"), "must be in (0, 100), got " + num(*w));
+    if (!(*w > 0.0 && *w <= kTsengLyttonMaxWaterContentPercent)) {
+      throw InputError(io::child_pointer(where, "water_content_percent"),
+                       fmt::format("must be in (0, {:g}] (the law's range), got {}", kTsengLyttonMaxWaterContentPercent, num(*w)));
     }
     m.water_content_percent = *w;
   }

@@ -188,11 +188,19 @@ struct TsengLyttonCoefficients {
   double eps0_over_epsr = 0.0;
 };
 
+// The water contents the law is evaluated at, % (irme's choice): (0, 80]. With the MEPDG constants
+// ρ grows as 10^(1/β) and passes 10^140 at 80 % (ε0/ε_r ≈ 10^10), and overflows at about 96 %;
+// the law's calibration soils lie far below (about 5–50 %).
+inline constexpr double kTsengLyttonMaxWaterContentPercent = 80.0;
+
 // W_c (%) from the resilient modulus (Pa) and the groundwater depth (m).
 double tseng_lytton_water_content_percent(const TsengLyttonConstants& c, double modulus_Pa, double groundwater_depth_m);
-// β, ρ, ε0/ε_r for a water content (%).
+// β, ρ, ε0/ε_r for a water content (%). Throws std::domain_error if W_c is outside
+// (0, kTsengLyttonMaxWaterContentPercent] or the coefficients are not finite and positive (other
+// constants), the message giving the value.
 TsengLyttonCoefficients tseng_lytton_coefficients(const TsengLyttonConstants& c, double water_content_percent);
-// The same for a layer at its current modulus (Pa): W_c given, or estimated from M_r and GWT.
+// The same for a layer at its current modulus (Pa): W_c given, or estimated from M_r and GWT
+// (std::domain_error naming the modulus and the depth when that estimate is out of range).
 // Throws std::invalid_argument if neither is available (the reader prevents that).
 TsengLyttonCoefficients tseng_lytton_coefficients(const UnboundRuttingModel& m, double modulus_Pa);
 
@@ -225,7 +233,7 @@ inline double tseng_lytton_rut_m(double asymptote_m, const TsengLyttonCoefficien
 // Strain hardening (see the header comment): equivalent repetitions of `rut_m` (0 for rut ≤ 0,
 // +∞ if rut_m ≥ asymptote_m > 0 or the asymptote is 0 with rut > 0) ...
 double tseng_lytton_equivalent_repetitions(double asymptote_m, const TsengLyttonCoefficients& k, double rut_m);
-// ... and the rut after `repetitions` more loads (never decreases).
+// ... and the rut after `repetitions` more loads (never decreases; a NaN asymptote or result is returned as NaN).
 double tseng_lytton_rut_after(double asymptote_m, const TsengLyttonCoefficients& k, double rut_m, double repetitions);
 
 // =================================== reading ===================================================
