@@ -187,6 +187,26 @@ TEST(DesignExact, FastMethodWithinHalfAPercentOfBruteForceOnTheExample) {
   expect_fast_near_exact(fast, exact, "example, 2 years");
 }
 
+// A wide spectrum: the example's lightest steering bracket at 100 N instead of 20 kN (a tyre-load
+// span of 800×, 11 reference loads). Each bracket is interpolated from its five nearest reference
+// loads, within the bound of the brute force; one polynomial through all eleven put the rut 6 %
+// off (the bottom lift's 54 %).
+TEST(DesignExact, AWideSpectrumStaysWithinHalfAPercentOfBruteForce) {
+  DesignProject p = example_first_years(0.5);
+  auto& steering = p.traffic.groups.front();
+  ASSERT_EQ(steering.type, irme::traffic::GroupType::steering);
+  steering.brackets.front().load_N = 100.0;
+  irme::design::DesignRunOptions o;
+  o.temperatures = irme::design::precompute_temperatures(p);
+  const auto fast = irme::design::run_design(p, o);
+  o.exact = true;
+  const auto exact = irme::design::run_design(p, o);
+  ASSERT_TRUE(fast.usable && exact.usable);
+  EXPECT_EQ(fast.reference_loads, 11u);
+  EXPECT_GT(exact.increments.back().rut_m[1], 1e-3);
+  expect_fast_near_exact(fast, exact, "example with a 100 N steering bracket, half a year");
+}
+
 // A run's own threads (DesignRunOptions::threads: the reference solves and the axle groups of a
 // period on a TaskTeam) give the single-threaded run's results to the last bit.
 TEST(DesignThreads, TwoThreadsGiveTheSingleThreadedRunBitForBit) {

@@ -72,6 +72,40 @@ TEST(BracketStrains, InterpolationIsExactForPolynomialsInLogLoadAndTheLinearBran
   for (std::size_t c = 0; c < L.block_size(0); ++c) EXPECT_EQ(e(1, static_cast<Eigen::Index>(c)), solved[0][L.index(0, 0, 0, 0) + c]);
 }
 
+// With many references (a wide spectrum: 16 loads from 100 N to 40 kN) each bracket takes the
+// five nearest: exact for quartics in ln F, and within 0.02 in ln ε of a strain with a sharp knee
+// in ln F, which one polynomial through all 16 misses by up to 0.97 (a factor 2.6).
+TEST(BracketStrains, ManyReferencesInterpolateLocally) {
+  const auto L = layout();
+  std::vector<double> refs;
+  for (int r = 0; r < 16; ++r) refs.push_back(100.0 * std::pow(400.0, r / 15.0));
+  std::vector<double> loads;
+  for (int b = 0; b <= 60; ++b) loads.push_back(101.0 * std::pow(395.0, b / 60.0));
+  engine::BracketStrains bs(refs, {loads, {5e3}});
+  ASSERT_EQ(engine::kInterpolationNodes, 5u);
+  const double knee = std::log(2000.0);
+  const auto quartic = [](double x) { return 0.2 + 0.9 * x - 0.05 * x * x + 0.004 * x * x * x - 1e-4 * x * x * x * x; };
+  const auto kneed = [&](double x) { return 0.9 * x + 0.5 * std::log1p(std::exp(6.0 * (x - knee))); };
+  std::vector<std::vector<double>> solved(refs.size(), std::vector<double>(L.size()));
+  for (std::size_t r = 0; r < refs.size(); ++r)
+    for (std::size_t i = 0; i < L.size(); ++i) solved[r][i] = std::exp(i % 2 ? quartic(std::log(refs[r])) : kneed(std::log(refs[r])));
+  bs.update(solved, L);
+  double worst_quartic = 0.0, worst_knee = 0.0;
+  for (std::size_t s = 0; s < L.stations(); ++s) {
+    const auto le = bs.log_strain(s, 0);
+    for (std::size_t b = 0; b < loads.size(); ++b)
+      for (std::size_t c = 0; c < L.block_size(0); ++c) {
+        const std::size_t i = L.index(s, 0, 0, 0) + c;
+        const double x = std::log(loads[b]);
+        const double err = std::fabs(le(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(c)) - (i % 2 ? quartic(x) : kneed(x)));
+        (i % 2 ? worst_quartic : worst_knee) = std::max(i % 2 ? worst_quartic : worst_knee, err);
+      }
+  }
+  EXPECT_LT(worst_quartic, 1e-11);
+  EXPECT_LT(worst_knee, 0.02);
+  EXPECT_GT(worst_knee, 1e-4);  // the knee is not a quartic: the bound above is the method's, not a formality
+}
+
 TEST(BracketStrains, RefusesLoadsThatAreNotPositiveOrRepeated) {
   EXPECT_THROW(engine::BracketStrains({10e3, 10e3}, {{10e3}}), std::invalid_argument);
   EXPECT_THROW(engine::BracketStrains({10e3, 20e3}, {{0.0}}), std::invalid_argument);

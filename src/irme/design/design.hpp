@@ -100,11 +100,15 @@ struct Limits {
 };
 
 inline constexpr double kMaxReferenceLoadRatio = 2.0;
+// "auto" takes at most this many (a tyre-load span of 2^31); beyond, neighbours are further apart.
+inline constexpr std::size_t kMaxAutoReferenceLoads = 32;
 
 struct Numerics {
   bool exact = false;       // brute force: one solve per distinct tyre load × period
   // Solves per period in the fast method (tyre loads, log-spaced); 0 = "auto": the fewest, at
-  // least 5, whose neighbours are at most kMaxReferenceLoadRatio apart in load.
+  // least 5 and at most kMaxAutoReferenceLoads, whose neighbours are at most
+  // kMaxReferenceLoadRatio apart in load. Each bracket is interpolated from the 5 nearest
+  // (engine::BracketStrains).
   int reference_loads = 0;
   int kernel_order = 8;     // response::SolverOptions::kernel_order of the design's solves (8 or 12)
   // Cumulative ESAL at which a period's interface stiffnesses (slip tables) are taken: the middle

@@ -281,7 +281,8 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
   std::size_t K = static_cast<std::size_t>(p.numerics.reference_loads);
   if (K == 0) {  // auto: neighbours at most kMaxReferenceLoadRatio apart, at least 5 (the accuracy measured on narrower spectra)
     const double span = std::log(*distinct.rbegin() / *distinct.begin());
-    K = std::clamp<std::size_t>(1 + static_cast<std::size_t>(std::ceil(span / std::log(kMaxReferenceLoadRatio) - 1e-12)), 5, 12);
+    K = std::clamp<std::size_t>(1 + static_cast<std::size_t>(std::min(1e6, std::ceil(span / std::log(kMaxReferenceLoadRatio) - 1e-12))), 5,
+                                kMaxAutoReferenceLoads);
   }
   std::vector<double> refs;
   if (exact || distinct.size() <= K) {

@@ -24,6 +24,26 @@ std::vector<double> lagrange(const std::vector<double>& x, double t) {
   return w;
 }
 
+// The indices (in the given order) of the m nodes of x nearest to t: grown from the nearest node
+// one neighbour at a time towards the nearer side (the lower on a tie); every node if m >= x.size().
+std::vector<std::size_t> nearest_nodes(const std::vector<double>& x, double t, std::size_t m) {
+  std::vector<std::size_t> order(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) order[i] = i;
+  if (m >= x.size()) return order;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
+  std::size_t hi = static_cast<std::size_t>(std::lower_bound(order.begin(), order.end(), t, [&](std::size_t i, double v) { return x[i] < v; }) - order.begin());
+  std::size_t lo = hi;  // the window is order[lo, hi)
+  while (hi - lo < m) {
+    if (lo == 0) ++hi;
+    else if (hi == order.size()) --lo;
+    else if (t - x[order[lo - 1]] <= x[order[hi]] - t) --lo;
+    else ++hi;
+  }
+  std::vector<std::size_t> w(order.begin() + static_cast<std::ptrdiff_t>(lo), order.begin() + static_cast<std::ptrdiff_t>(hi));
+  std::sort(w.begin(), w.end());
+  return w;
+}
+
 void check_load(double F, const char* what) {
   if (!(F > 0.0) || !std::isfinite(F)) throw std::invalid_argument(std::string(what) + " must be positive and finite");
 }
@@ -76,8 +96,16 @@ BracketStrains::BracketStrains(std::vector<double> reference_loads_N, std::vecto
       check_load(loads[b], "a bracket's tyre load");
       const auto it = std::find(refs_.begin(), refs_.end(), loads[b]);
       exact.push_back(it == refs_.end() ? -1 : static_cast<int>(it - refs_.begin()));
-      const auto w = lagrange(log_refs, std::log(loads[b]));
-      for (std::size_t r = 0; r < R; ++r) W(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(r)) = exact.back() >= 0 ? double(std::size_t(exact.back()) == r) : w[r];
+      const auto bi = static_cast<Eigen::Index>(b);
+      if (exact.back() >= 0) {
+        W(bi, exact.back()) = 1.0;
+        continue;
+      }
+      const auto nodes = nearest_nodes(log_refs, std::log(loads[b]), kInterpolationNodes);
+      std::vector<double> x;
+      for (const std::size_t r : nodes) x.push_back(log_refs[r]);
+      const auto w = lagrange(x, std::log(loads[b]));
+      for (std::size_t k = 0; k < nodes.size(); ++k) W(bi, static_cast<Eigen::Index>(nodes[k])) = w[k];
     }
     weights_.push_back(std::move(W));
     exact_.push_back(std::move(exact));

@@ -6,7 +6,10 @@
 // (docs/design-simulation.md "Strains"):
 //   * a bracket whose load is a reference load takes that solve's strain;
 //   * otherwise, where the R reference strains at an output are all positive, the log strain is
-//     the Lagrange interpolation of the reference log strains in log tyre load;
+//     the Lagrange interpolation in log tyre load of the reference log strains at the
+//     kInterpolationNodes reference loads nearest to the bracket's (all of them when R is no more:
+//     a local polynomial of degree ≤ 4, which a wide spectrum's many references cannot make
+//     oscillate as one polynomial through all of them would);
 //   * where one is not positive (far from the tyres, where the strain changes sign), the strain
 //     itself is interpolated (the same Lagrange weights) — a log strain of −inf if that is ≤ 0.
 // Strains in microstrain. For a station s and group g, the outputs of GroupResponder::index(s, g,
@@ -23,6 +26,9 @@
 #include "irme/engine/group_response.hpp"
 
 namespace irme::engine {
+
+// The reference loads one bracket is interpolated from (at most).
+inline constexpr std::size_t kInterpolationNodes = 5;
 
 class BracketStrains {
  public:
