@@ -131,6 +131,7 @@ void run_design_command(const DesignOptions& o) {
     return;
   }
   if (!o.quiet) {
+    for (const auto& w : result.warnings) fmt::print(stderr, "design: warning: {}\n", w);
     const auto& x = result.increments.back();
     const auto age = [](const std::optional<double>& a) { return a ? fmt::format("{:.1f} years", *a) : std::string("not reached"); };
     fmt::print(stderr, "design: {} increments to {} ({:.1f} years): PWC {:.2f} %, rut {:.2f} mm, {:.3g} ESAL; "

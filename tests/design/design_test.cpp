@@ -484,6 +484,27 @@ TEST(DesignRutting, AWaterContentOutsideTheLawsRangeStopsTheRun) {
   EXPECT_GT(ok.increments.back().rut_m[4], 0.0);
 }
 
+// A rut deeper than its layer does not stop the run (the rut limit is long reached), but is
+// said once per layer, with the increment from which it holds; a normal run says nothing.
+TEST(DesignRutting, ARutDeeperThanItsLayerIsAWarning) {
+  json d = design_json(1.0, 30);
+  const auto normal = irme::design::run_design(irme::design::parse_design_project(d, "."));
+  ASSERT_TRUE(normal.usable);
+  EXPECT_TRUE(normal.warnings.empty());
+  d["traffic"]["volume"]["first_year_daily_trucks"] = 3e5;
+  const auto heavy = irme::design::run_design(irme::design::parse_design_project(d, "."));
+  ASSERT_TRUE(heavy.usable) << heavy.message;
+  ASSERT_GT(heavy.increments.back().rut_m[0], 0.063);
+  std::size_t first = 0;
+  while (!(heavy.increments[first].rut_m[0] > 0.063)) ++first;
+  ASSERT_FALSE(heavy.warnings.empty());
+  EXPECT_NE(heavy.warnings[0].find(fmt::format("layer \"HMA top lift\" ({:.4g} mm) exceeds its thickness (63 mm) from increment {} ",
+                                               heavy.increments[first].rut_m[0] * 1e3, first + 1)),
+            std::string::npos)
+      << heavy.warnings[0];
+  for (std::size_t i = 1; i < heavy.warnings.size(); ++i) EXPECT_EQ(heavy.warnings[i].find("HMA top lift"), std::string::npos);
+}
+
 TEST(DesignTemperatureClasses, ClassesAreReadStrictly) {
   json d = design_json(1.0, 30);
   d["time"]["period_temperatures"] = {{"classes", 3}};

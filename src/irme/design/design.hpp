@@ -231,6 +231,9 @@ struct FailureAge {
 struct DesignResult {
   bool usable = true;
   std::string message;              // numerical failure: where it stopped
+  // Results outside the models' meaning that do not stop the run, once each (e.g. a layer whose
+  // rut exceeds its thickness: the age and increment from which it does).
+  std::vector<std::string> warnings;
   std::vector<IncrementRecord> increments;
   std::vector<PeriodRecord> periods;
   std::vector<FailureAge> failures;

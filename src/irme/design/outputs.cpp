@@ -153,6 +153,7 @@ json summary(const DesignProject& p, const DesignResult& r) {
     f[x.criterion] = e;
   }
   s["failure"] = f;
+  s["warnings"] = r.warnings;
   s["solves"] = r.solves;
   s["reference_loads"] = r.reference_loads;
   s["seconds"] = r.seconds;

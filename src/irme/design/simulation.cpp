@@ -895,9 +895,18 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
   // cracking and rutting reach their limits (interpolated linearly in age within the increment).
   class ResultRecorder : public engine::StepRecorder<State, Record> {
    public:
-    ResultRecorder(DesignResult& result, const DesignProject& p) : result_(result), p_(p) {}
+    ResultRecorder(DesignResult& result, const DesignProject& p, const std::vector<double>& h)
+        : result_(result), p_(p), h_(h), deeper_(h.size(), false) {}
     void committed(std::int64_t, const State&, const Record& r) override {
       const auto& rec = r.increment;
+      for (std::size_t i = 0; i < h_.size(); ++i)
+        if (!deeper_[i] && std::isfinite(h_[i]) && rec.rut_m[i] > h_[i]) {
+          deeper_[i] = true;
+          result_.warnings.push_back(fmt::format(
+              "the rut of layer \"{}\" ({:.4g} mm) exceeds its thickness ({:.4g} mm) from increment {} (age {:.3g} years): the "
+              "rutting law is far outside its range there",
+              p_.layers[i].spec.name, rec.rut_m[i] * 1e3, h_[i] * 1e3, rec.increment, rec.age_years));
+        }
       const auto crossing = [&](double prev, double now, double limit) {
         const double t = now > prev ? (limit - prev) / (now - prev) : 1.0;
         return age_prev_ + std::clamp(t, 0.0, 1.0) * (rec.age_years - age_prev_);
@@ -915,8 +924,10 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
    private:
     DesignResult& result_;
     const DesignProject& p_;
+    const std::vector<double>& h_;  // layer thicknesses, m (the half-space's infinite)
+    std::vector<bool> deeper_;      // layers already warned of
     double age_prev_ = 0.0, pwc_prev_ = 0.0, rut_prev_ = 0.0;
-  } recorder(result, p);
+  } recorder(result, p, h);
 
   engine::Progress progress;
   if (options.progress)
