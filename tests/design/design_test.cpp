@@ -505,6 +505,20 @@ TEST(DesignRutting, ARutDeeperThanItsLayerIsAWarning) {
   for (std::size_t i = 1; i < heavy.warnings.size(); ++i) EXPECT_EQ(heavy.warnings[i].find("HMA top lift"), std::string::npos);
 }
 
+// Increments longer than a month with the middle-day rule are a warning: one day stands for the
+// season (on the synthetic daily cycle the run is unchanged; on weather a 365-day increment took
+// one winter day for each year). Every-day rules are not warned about.
+TEST(DesignTime, LongIncrementsOfTheMiddleDayAreAWarning) {
+  json d = design_json(2.0, 31);
+  EXPECT_TRUE(irme::design::run_design(irme::design::parse_design_project(d, ".")).warnings.empty());
+  d["time"]["increment_days"] = 73;
+  const auto r = irme::design::run_design(irme::design::parse_design_project(d, "."));
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("each increment of 73 days takes the temperatures of its middle day only"), std::string::npos) << r.warnings[0];
+  d["time"]["period_temperatures"] = {{"days_per_class", 10}};
+  EXPECT_TRUE(irme::design::run_design(irme::design::parse_design_project(d, ".")).warnings.empty());
+}
+
 TEST(DesignTemperatureClasses, ClassesAreReadStrictly) {
   json d = design_json(1.0, 30);
   d["time"]["period_temperatures"] = {{"classes", 3}};

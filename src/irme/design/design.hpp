@@ -99,6 +99,10 @@ struct Limits {
   double rut_m = 0.0125;
 };
 
+// The middle-day rule on longer increments is a warning (DesignResult::warnings): one day stands
+// for more than a month.
+inline constexpr int kLongestSampledIncrementDays = 31;
+
 inline constexpr double kMaxReferenceLoadRatio = 2.0;
 // "auto" takes at most this many (a tyre-load span of 2^31); beyond, neighbours are further apart.
 inline constexpr std::size_t kMaxAutoReferenceLoads = 32;

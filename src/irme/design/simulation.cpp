@@ -433,6 +433,11 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
   const int n_classes = p.time.days_per_class > 0 ? -1
                         : p.time.temperature_classes > 0 ? p.time.temperature_classes
                                                          : (p.time.increment_mean_temperatures ? 1 : 0);
+  if (n_classes == 0 && p.time.increment_days > kLongestSampledIncrementDays)
+    result.warnings.push_back(fmt::format(
+        "each increment of {} days takes the temperatures of its middle day only, so the seasons are sampled {} days apart; "
+        "use increments of at most {} days or \"period_temperatures\" that read every day (docs/design-simulation.md \"Time\")",
+        p.time.increment_days, p.time.increment_days, kLongestSampledIncrementDays));
   const std::int64_t start_day = days_from_civil(p.time.start);
   std::vector<std::vector<double>> strains(R);
   std::vector<response::Structure> ref_structure(R);
