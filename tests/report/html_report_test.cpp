@@ -97,6 +97,38 @@ TEST(HtmlReport, InlinesEveryPlotWithUniqueIdsAndShowsResults) {
   EXPECT_NE(h.find("@media print"), std::string::npos);
 }
 
+// A folder may hold SVG files irme did not write: only plain drawings are inlined (irme's plots,
+// and a drawing with a local <use> reference), each of these is left out with a note naming what
+// it holds, so that the page keeps no script, handler, style sheet or outside resource.
+TEST(HtmlReport, InlinesOnlyPlainDrawings) {
+  const std::string head = R"s(<?xml version="1.0"?><svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" width="100" height="50">)s";
+  const std::vector<std::pair<std::string, std::string>> hostile = {
+      {"script", head + "<script>alert(1)</script></svg>"},
+      {"handler", R"s(<svg xmlns="http://www.w3.org/2000/svg" onload="alert(2)"><rect width="5" height="5"/></svg>)s"},
+      {"image", head + R"s(<image href="https://example.com/t.png" width="1" height="1"/></svg>)s"},
+      {"style", head + "<style>@import url(https://example.com/x.css);</style></svg>"},
+      {"link", head + R"s(<a xlink:href="javascript:alert(3)"><rect width="5" height="5"/></a></svg>)s"},
+      {"use", head + R"s(<use href="https://example.com/s.svg#a"/></svg>)s"},
+      {"fill", head + R"s(<rect width="5" height="5" fill="url(https://example.com/p)"/></svg>)s"},
+      {"foreign", head + "<foreignObject><div>x</div></foreignObject></svg>"},
+      {"doctype", R"s(<!DOCTYPE svg [<!ENTITY e "x">]><svg xmlns="http://www.w3.org/2000/svg"/>)s"},
+      {"unterminated", head + R"s(<rect width="5)s"},
+  };
+  Folder f;
+  f.write("summary.json", R"s({"usable": true})s");
+  f.write("plot.svg", plot_svg("irme's own"));
+  f.write("drawing.svg", head + R"s(<defs><path id="m" d="M0 0L1 1"/></defs><use xlink:href="#m" x="3"/><!-- a comment --></svg>)s");
+  for (const auto& [name, svg] : hostile) f.write(name + ".svg", svg);
+  const std::string h = html_report(f.dir);
+  EXPECT_EQ(count(h, "<svg"), 2);
+  EXPECT_NE(h.find("xlink:href=\"#p"), std::string::npos);  // the local reference follows the prefixed id
+  EXPECT_EQ(count(h, "Not shown: it holds"), int(hostile.size()));
+  for (const char* bad : {"<script", "onload=\"", "example.com", "javascript", "@import", "<foreignObject", "<!DOCTYPE svg", "<image"})
+    EXPECT_EQ(h.find(bad), std::string::npos) << bad;
+  EXPECT_NE(h.find("the element &lt;script&gt;"), std::string::npos);
+  EXPECT_NE(h.find("the attribute onload= of &lt;svg&gt;"), std::string::npos);
+}
+
 TEST(HtmlReport, RefusesAFolderWithoutResultsAndOverwritingAnInput) {
   Folder f;
   EXPECT_THROW(html_report(f.dir), InputError);

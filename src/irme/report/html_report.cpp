@@ -2,6 +2,7 @@
 #include "irme/report/html_report.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <set>
@@ -153,6 +154,71 @@ std::string document_html(const ojson& doc) {
     }
   }
   return first + (scalars.empty() ? std::string() : key_value_table(scalars, 0)) + rest;
+}
+
+// What keeps an SVG document out of the page, or "" when it may be inlined: only the elements and
+// attributes of plain drawings (those irme's plots use, and their kin) pass, so that no script,
+// event handler, style sheet, foreign object or outside resource reaches the self-contained page
+// from a file someone put in the folder. Anything the scan does not understand fails it.
+std::string svg_problem(std::string_view svg) {
+  static const std::set<std::string, std::less<>> elements = {"svg", "g", "defs", "clipPath", "rect", "line", "polyline",
+                                                              "polygon", "path", "circle", "ellipse", "text", "tspan", "title", "desc", "use"};
+  static const std::set<std::string, std::less<>> attributes = {
+      "xmlns", "xmlns:xlink", "href", "xlink:href", "version", "viewBox", "preserveAspectRatio", "width", "height", "x", "y", "x1", "y1", "x2", "y2", "dx", "dy", "cx", "cy",
+      "r", "rx", "ry", "d", "points", "transform", "id", "class", "clip-path", "clipPathUnits", "fill", "fill-opacity", "fill-rule",
+      "stroke", "stroke-width", "stroke-opacity", "stroke-dasharray", "stroke-linecap", "stroke-linejoin", "opacity", "font-family",
+      "font-size", "font-weight", "font-style", "text-anchor", "dominant-baseline"};
+  const auto name_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == ':' || c == '_'; };
+  std::size_t i = 0;
+  if (svg.rfind("<?xml", 0) == 0) {
+    i = svg.find("?>");
+    if (i == std::string_view::npos) return "an unterminated XML declaration";
+    i += 2;
+  }
+  bool root = false;
+  while ((i = svg.find('<', i)) != std::string_view::npos) {
+    if (svg.substr(i, 4) == "<!--") {
+      const auto end = svg.find("-->", i + 4);
+      if (end == std::string_view::npos) return "an unterminated comment";
+      i = end + 3;
+      continue;
+    }
+    std::size_t j = i + 1;
+    if (j < svg.size() && svg[j] == '/') ++j;
+    const std::size_t name0 = j;
+    while (j < svg.size() && name_char(svg[j])) ++j;
+    const std::string_view name = svg.substr(name0, j - name0);
+    if (name.empty()) return fmt::format("markup \"{}\"", svg.substr(i, std::min<std::size_t>(12, svg.size() - i)));
+    if (!elements.count(name)) return fmt::format("the element <{}>", name);
+    if (!root && name != "svg") return "no <svg> root element";
+    root = true;
+    for (;;) {  // attributes up to > or />
+      while (j < svg.size() && std::isspace(static_cast<unsigned char>(svg[j]))) ++j;
+      if (j >= svg.size()) return "an unterminated tag";
+      if (svg[j] == '>' || svg.substr(j, 2) == "/>") break;
+      const std::size_t a0 = j;
+      while (j < svg.size() && name_char(svg[j])) ++j;
+      const std::string_view attr = svg.substr(a0, j - a0);
+      if (attr.empty() || j + 1 >= svg.size() || svg[j] != '=' || (svg[j + 1] != '"' && svg[j + 1] != '\''))
+        return fmt::format("a malformed attribute in <{}>", name);
+      const char quote = svg[j + 1];
+      const auto end = svg.find(quote, j + 2);
+      if (end == std::string_view::npos) return "an unterminated attribute value";
+      const std::string_view value = svg.substr(j + 2, end - j - 2);
+      j = end + 1;
+      if (!attributes.count(attr)) return fmt::format("the attribute {}= of <{}>", attr, name);
+      const bool fine = attr == "xmlns"         ? value == "http://www.w3.org/2000/svg"
+                        : attr == "xmlns:xlink" ? value == "http://www.w3.org/1999/xlink"
+                        : attr == "href" || attr == "xlink:href"
+                            ? value.rfind('#', 0) == 0 && value.find_first_of(":<(") == std::string_view::npos  // within the drawing
+                            : value.find_first_of(":<") == std::string_view::npos;
+      if (!fine) return fmt::format("the value of {}= of <{}>", attr, name);
+      for (std::size_t u = 0; (u = value.find("url(", u)) != std::string_view::npos; u += 4)
+        if (value.substr(u, 5) != "url(#") return fmt::format("an outside url() in {}= of <{}>", attr, name);
+    }
+    i = j;
+  }
+  return root ? std::string() : "no <svg> root element";
 }
 
 // An SVG document made inline: no XML declaration, ids unique in the page.
@@ -375,6 +441,12 @@ std::string html_report(const fs::path& outdir) {
     int k = 0;
     for (const auto& s : svgs) {
       const std::string svg = io::read_text_file(s);
+      if (const std::string why = svg_problem(svg); !why.empty()) {
+        h += "<figure class=\"plot\" id=\"plot-" + esc(s.stem().string()) + "\"><p class=\"note\">Not shown: it holds " + esc(why) +
+             ", which is not part of a plain drawing (this page carries no scripts or outside resources).</p><figcaption>" +
+             esc(s.filename().string()) + "</figcaption></figure>\n";
+        continue;
+      }
       // A plot much wider than high (several panels side by side) takes the whole row.
       const double w = svg_size(svg, "width"), ht = svg_size(svg, "height");
       const bool wide = w > 0 && ht > 0 && w > 1.6 * ht;
