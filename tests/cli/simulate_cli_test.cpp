@@ -89,6 +89,21 @@ TEST_F(SimulateCli, CalibrateRecoversTheShiftFactor) {
                        " --parameter /layers/0/name");
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("--parameter"), std::string::npos) << bad.err;
+  // A measured deflection of 1e300 m or 1e-300 m is a typo: exit 2 naming the line, the column and
+  // the value, nothing written (it had moved the fit's rmse(log10) from 0.04 to 14, "usable").
+  for (const char* typo : {"1e300", "1e-300", "2.5"}) {
+    std::string text = slurp(path("m/deflections.csv"));
+    const auto line3 = text.find('\n', text.find('\n', text.find('\n') + 1) + 1);  // the end of line 3
+    const auto comma = text.rfind(',', line3);
+    text.replace(comma + 1, line3 - comma - 1, typo);
+    const auto typo_csv = path(std::string("typo-") + typo + ".csv");
+    std::ofstream(typo_csv) << text;
+    const auto t = run("calibrate " + kShort + " --measured " + typo_csv + " -o " + path("t"));
+    EXPECT_EQ(t.code, 2) << typo;
+    EXPECT_NE(t.err.find(":3: column 'deflection_m': a deflection must lie between 1e-09 and 1 m"), std::string::npos) << t.err;
+    EXPECT_NE(t.err.find(std::string("got ") + typo), std::string::npos) << t.err;
+    EXPECT_FALSE(fs::exists(path("t")));
+  }
 }
 
 }  // namespace

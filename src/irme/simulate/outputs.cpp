@@ -1,11 +1,12 @@
 #include "irme/simulate/outputs.hpp"
 
-#include <optional>
-
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
+
+#include <fmt/core.h>
 
 #include "irme/core/error.hpp"
 #include "irme/io/csv.hpp"
@@ -111,6 +112,10 @@ std::vector<DeflectionRow> read_deflections_csv(const std::filesystem::path& pat
     if (d.repetitions < 0.0) throw InputError(t.where(r), "column 'repetitions': must be >= 0, got " + t.cell(r, cr));
     if (!(d.load_N > 0.0)) throw InputError(t.where(r), "column 'load_kN': must be > 0, got " + t.cell(r, cl));
     if (d.depth_m < 0.0) throw InputError(t.where(r), "column 'depth_m': must be >= 0, got " + t.cell(r, cd));
+    if (d.deflection_m > 0.0 && !(d.deflection_m >= kMinMeasuredDeflection_m && d.deflection_m <= kMaxMeasuredDeflection_m))
+      throw InputError(t.where(r), fmt::format("column 'deflection_m': a deflection must lie between {:g} and {:g} m (a larger or "
+                                               "smaller one is a typo, not a reading), got {}",
+                                               kMinMeasuredDeflection_m, kMaxMeasuredDeflection_m, t.cell(r, cv)));
     rows.push_back(std::move(d));
   }
   if (rows.empty()) throw InputError(path.string(), "no deflection rows");

@@ -22,8 +22,15 @@ std::string column_label(const std::string& name);
 std::string history_csv(const Project& p, const std::vector<HourRecord>& hours);
 std::string deflections_csv(const std::vector<DeflectionRow>& rows);
 
+// The plausible magnitude of a measured (positive) deflection, m: 1 nm … 1 m. Beyond, a value is a
+// typo, not an MDD reading (HVS deflections are about 10 µm … 5 mm).
+inline constexpr double kMinMeasuredDeflection_m = 1e-9;
+inline constexpr double kMaxMeasuredDeflection_m = 1.0;
+
 // Reads a deflections.csv / measured file (columns repetitions, load_kN, station, depth_m,
-// deflection_m; other columns are ignored). Errors name "file:line".
+// deflection_m; other columns are ignored). Errors name "file:line", the column and the value:
+// repetitions < 0, load ≤ 0, depth < 0, a positive deflection outside kMin/kMaxMeasuredDeflection_m
+// (a deflection ≤ 0 is kept: calibration skips it).
 // `locations`, if given, receives "file:line" of each row, for error messages.
 std::vector<DeflectionRow> read_deflections_csv(const std::filesystem::path& path,
                                                 std::vector<std::string>* locations = nullptr);
