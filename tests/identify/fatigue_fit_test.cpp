@@ -243,6 +243,23 @@ TEST(FatigueFit, Alpha1OrDeltaNeedSeveralConditions) {
   o = {};
   o.stiffness_ratio_cutoff = 1.5;
   EXPECT_THROW(fit_fatigue(data, mc, o), InputError);
+  // The beams cut to their first 100 cycles have lost no stiffness (ratios ≈ 1): the fit had come
+  // out "usable" with R² = 0.003 and β ≈ 0; the data cannot determine the damage law.
+  auto early = data;
+  double lowest = 1.0;
+  for (auto& b : early.beams) {
+    std::size_t keep = 0;
+    while (keep < b.cycles.size() && b.cycles[keep] <= 100.0) ++keep;
+    b.cycles.resize(keep);
+    b.stiffness_MPa.resize(keep);
+    for (double v : b.stiffness_MPa) lowest = std::min(lowest, v / b.stiffness_MPa.front());
+  }
+  ASSERT_GT(lowest, 0.85);
+  const auto none = fit_fatigue(early, mc);
+  EXPECT_FALSE(none.usable);
+  EXPECT_NE(none.message.find("the data do not determine the parameters: no beam has lost 10 % of its initial stiffness"),
+            std::string::npos)
+      << none.message;
 }
 
 TEST(FatigueFit, TooFewPointsAboveTheCutoff) {

@@ -318,6 +318,18 @@ FatigueFitSummary fit_fatigue(const FatigueData& data, const materials::MasterCu
 
   const LeastSquaresResult r = solve_multistart(problem, starts);
   static_cast<FitOutcome&>(s) = r;
+  {  // the damage law needs stiffness loss: a measured ratio (of those used) at most 1 − kMinFatigueLoss
+    double lowest = 1.0;
+    for (const auto& b : prepared)
+      for (double v : b.ratio) lowest = std::min(lowest, v);
+    if (s.usable && !(lowest <= 1.0 - kMinFatigueLoss)) {
+      s.usable = false;
+      s.message = fmt::format("the data do not determine the parameters: no beam has lost {:g} % of its initial stiffness "
+                              "(the lowest stiffness ratio used is {:.4g}); the damage law needs beams taken further (to 50 % "
+                              "as usual)",
+                              100.0 * kMinFatigueLoss, lowest);
+    }
+  }
   s.statistics = r.statistics;
   s.fatigue = model_from(r.internal, layout, o);
 

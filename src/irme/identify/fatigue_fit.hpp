@@ -63,6 +63,10 @@ struct BeamFitResult {
   std::vector<double> curve_cycles, curve_ratio;
 };
 
+// The stiffness loss a fatigue fit needs at least (one beam's lowest measured ratio used ≤ 1 − this),
+// or the data do not determine the damage law: the fit is not usable (its message says so).
+inline constexpr double kMinFatigueLoss = 0.10;
+
 struct FatigueFitSummary : FitOutcome {  // usable, termination, message, iterations, starts
   materials::FatigueModel fatigue;   // fitted (tied/fixed parameters filled in)
   FitStatistics statistics;          // residuals in stiffness ratio; parameters A, beta, alpha0 [, gamma, delta, alpha1]
