@@ -519,6 +519,19 @@ TEST(DesignTime, LongIncrementsOfTheMiddleDayAreAWarning) {
   EXPECT_TRUE(irme::design::run_design(irme::design::parse_design_project(d, ".")).warnings.empty());
 }
 
+// A computed modulus outside 1 kPa … 1e13 Pa (a base whose floor factor is 1e-9 under a large
+// stiffness factor: 0.36 Pa) stops the run where it happens, naming the layer and the value.
+TEST(DesignModuli, AComputedModulusOutsideTheMaterialsRangeStopsTheRun) {
+  json d = design_json(0.2, 30);
+  d["layers"][2]["stiffness_factor"] = 5;
+  d["layers"][2]["min_factor"] = 1e-9;
+  const auto r = irme::design::run_design(irme::design::parse_design_project(d, "."));
+  EXPECT_FALSE(r.usable);
+  EXPECT_NE(r.message.find("increment 1"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("the modulus of layer \"AB\" is "), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("MPa; it must be between 1 kPa and 1e13 Pa"), std::string::npos) << r.message;
+}
+
 TEST(DesignTemperatureClasses, ClassesAreReadStrictly) {
   json d = design_json(1.0, 30);
   d["time"]["period_temperatures"] = {{"classes", 3}};

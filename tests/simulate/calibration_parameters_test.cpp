@@ -114,8 +114,8 @@ nlohmann::json document() {
   d["layers"][1]["thickness"] = 0.084;
   d["layers"][1]["interface_below"] = {{"shear_spring", 1e11}};
   d["layers"][0]["interface_below"]["points"][1][1] = 1e9;
-  d["layers"][2]["S_ref"] = 2000.0;
-  d["layers"][3]["S_ref_Nmm"] = 2e6;
+  d["layers"][2]["S_ref"] = 4e7;  // N·m, near the default 3500³ N·mm (smaller made the base absurdly stiff)
+  d["layers"][3]["S_ref_Nmm"] = 4e10;
   d["layers"][3]["min_factor"] = 0.5;
   d["layers"][4]["E0"] = 7e7;
   d["layers"][4]["P_ref"] = 40000.0;
@@ -205,8 +205,8 @@ TEST(CalibrationParameters, EveryPointerMatchesTheParser) {
        {"/layers/2/poisson", {0.4, 0.5, 0.6, 0.0}, "layers[2].poisson"},
        {"/layers/4/E0", {6.5e7, 1e14, -5.0}, "layers[4].unbound.E0_Pa"},
        {"/layers/2/stiffness_factor", {0.7, 0.0, -0.1}, "layers[2].unbound.stiffness_factor"},
-       {"/layers/2/S_ref", {2500.0, 0.0}, "layers[2].unbound.S_ref_Nmm"},
-       {"/layers/3/S_ref_Nmm", {3e6, -1.0}, "layers[3].unbound.S_ref_Nmm"},
+       {"/layers/2/S_ref", {5e7, 0.0}, "layers[2].unbound.S_ref_Nmm"},
+       {"/layers/3/S_ref_Nmm", {5e10, -1.0}, "layers[3].unbound.S_ref_Nmm"},
        {"/layers/4/P_ref", {45000.0, 0.0}, "layers[4].unbound.P_ref_N"},
        {"/layers/3/min_factor", {0.6, 1.0, 1.5, 0.0}, "layers[3].unbound.min_factor"},
        {"/layers/1/interface_below/shear_spring", {2e11, 0.0, -1.0}, "layers[1].interface.k"},

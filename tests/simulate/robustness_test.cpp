@@ -82,8 +82,14 @@ TEST(ProjectRobustness, ComputedModulusOutOfRangeSaysItIsComputed) {
   const Project p = load_project(kExample, {"/layers/2/load_exponent=1e6"});
   EXPECT_EQ(message_of([&] { HvsSimulation sim(p); }),
             "/layers/2/modulus: at the start of the test, in the strain model (the dual wheel and the bottom of "
-            "each asphalt layer at each wander position), computed from the project: modulus must be positive and "
-            "finite (Pa), got inf");
+            "each asphalt layer at each wander position), computed from the project: layer \"AB\": modulus must be "
+            "between 1 kPa and 1e13 Pa, got inf Pa");
+  // A floor of 1e-9 with a large stiffness factor put the base at 0.35 Pa (31 m deflections, "usable").
+  const Project soft = load_project(kExample, {"/layers/2/stiffness_factor=5", "/layers/2/min_factor=1e-9"});
+  EXPECT_EQ(message_of([&] { HvsSimulation sim(soft); }),
+            "/layers/2/modulus: at the start of the test, in the strain model (the dual wheel and the bottom of "
+            "each asphalt layer at each wander position), computed from the project: layer \"AB\": modulus must be "
+            "between 1 kPa and 1e13 Pa, got 0.35 Pa");
   // A measurement position 100 km from the wheels (too costly for the engine): its "/points/1" is
   // MDD depth 1.
   const Project far = load_project(kExample, {"/measurements/position/x=1e5"});

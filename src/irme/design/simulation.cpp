@@ -13,6 +13,7 @@
 
 #include "irme/core/error.hpp"
 #include "irme/core/fast_math.hpp"
+#include "irme/core/ranges.hpp"
 #include "irme/core/task_team.hpp"
 #include "irme/design/design.hpp"
 #include "irme/engine/bracket_strains.hpp"
@@ -665,14 +666,18 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         k[i] = materials::interface_k(layers[i].spec.interface_below, esal_k);
         bond[i] = materials::bond_degree(k[i], set.full_slip_Pa_per_m, set.full_bond_Pa_per_m);
       }
+      // A computed modulus outside the materials' range (core/ranges.hpp) stops the run.
+      const auto modulus_failure = [&](std::size_t i, double E_MPa) {
+        return engine::StepFailure(
+            fmt::format("the modulus of layer \"{}\" is {:.6g} MPa; it must be {}", layers[i].spec.name, E_MPa, kModulusRange_Pa.text));
+      };
       // Unbound moduli top down at dual-wheel load P (= 2 × tyre load: load_factor[k] of load k,
       // the 40 kN reference and the reference loads) × the seasonal factor.
       const auto unbound_into = [&](std::vector<double>& Ev, std::size_t load) {
         for (std::size_t i = A; i < n; ++i) {
           const double S = materials::bending_stiffness_Nmm(h, Ev, bond, i);
           Ev[i] = materials::unbound_modulus_MPa_at(layers[i].spec.unbound, S, load_factor[load][i]) * class_seasonal[i];
-          if (!std::isfinite(Ev[i]) || !(Ev[i] > 0.0))
-            throw engine::StepFailure(fmt::format("the modulus of layer \"{}\" is {} MPa", layers[i].spec.name, Ev[i]));
+          if (!kModulusRange_Pa.contains(Ev[i] * 1e6)) throw modulus_failure(i, Ev[i]);
         }
       };
       const auto unbound = [&](std::size_t load) {
@@ -682,8 +687,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
       unbound(0);
       cp.modulus_MPa = E;
       for (std::size_t i = 0; i < n; ++i) {
-        if (!std::isfinite(E[i]) || !(E[i] > 0.0))
-          throw engine::StepFailure(fmt::format("the modulus of layer \"{}\" is {} MPa", layers[i].spec.name, E[i]));
+        if (!kModulusRange_Pa.contains(E[i] * 1e6)) throw modulus_failure(i, E[i]);
         rec.E_min_MPa[i] = std::min(rec.E_min_MPa[i], E[i]);
         rec.E_max_MPa[i] = std::max(rec.E_max_MPa[i], E[i]);
       }

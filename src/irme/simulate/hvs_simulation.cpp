@@ -6,7 +6,10 @@
 #include <limits>
 #include <set>
 
+#include <fmt/core.h>
+
 #include "irme/core/error.hpp"
+#include "irme/core/ranges.hpp"
 #include "irme/engine/driver.hpp"
 #include "irme/io/csv.hpp"
 #include "irme/materials/time_hardening.hpp"
@@ -170,6 +173,12 @@ response::Structure HvsSimulation::structure(const Conditions& c) const {
     response::Layer L;
     L.thickness_m = i + 1 == layers.size() ? response::kHalfSpace : layers[i].thickness_m;
     L.modulus_Pa = c.modulus_MPa[i] * 1e6;
+    // A computed modulus outside the materials' range (an unbound layer's floor at a factor 1e-9
+    // gave 0.35 Pa and 31 m of deflection) is refused as the reader refuses it (the engine's
+    // rethrow says it was computed, and when).
+    if (!kModulusRange_Pa.contains(L.modulus_Pa))
+      throw InputError(fmt::format("/layers/{}/modulus", i),
+                       fmt::format("layer \"{}\": modulus must be {}, got {:.6g} Pa", layers[i].name, kModulusRange_Pa.text, L.modulus_Pa));
     L.poisson = layers[i].poisson;
     if (i + 1 < layers.size()) {
       const double k = c.k_Pa_per_m[i];
