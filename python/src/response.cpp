@@ -122,7 +122,7 @@ struct Model {
       : c(std::move(cs)), model(c.structure, c.loads, c.points, solver_options(tolerance)) {}
 };
 
-r::Structure with_properties(const r::Structure& base, py::object moduli, py::object poisson) {
+r::Structure with_properties(const r::Structure& base, const std::string& where, py::object moduli, py::object poisson) {
   r::Structure s = base;
   const std::size_t n = s.layers.size();
   auto fill = [&](py::object values, const char* name, auto set) {
@@ -134,7 +134,8 @@ r::Structure with_properties(const r::Structure& base, py::object moduli, py::ob
   };
   fill(moduli, "moduli_Pa", [](r::Layer& L, double v) { L.modulus_Pa = v; });
   fill(poisson, "poisson", [](r::Layer& L, double v) { L.poisson = v; });
-  s.validate();
+  // The respond reader's checks (the modulus range, ν, the moduli's ratio), not only the engine's.
+  r::validate_respond_structure(s, where);
   return s;
 }
 
@@ -228,13 +229,14 @@ void bind_response(py::module_& m) {
            py::arg("relative_tolerance") = 1e-8)
       .def("solve",
            [](const Model& mo, py::object moduli_Pa, py::object poisson) {
-             const r::Structure s = with_properties(mo.c.structure, moduli_Pa, poisson);
+             const r::Structure s = with_properties(mo.c.structure, mo.c.where, moduli_Pa, poisson);
              std::vector<r::PointResponse> res;
              {
                py::gil_scoped_release release;
                const std::lock_guard<std::mutex> lock(mo.mutex);
                res = mo.model.solve(s);
              }
+             r::check_finite_responses(res, mo.c.where);
              return to_python(res);
            },
            py::arg("moduli_Pa") = py::none(), py::arg("poisson") = py::none(),

@@ -1,6 +1,7 @@
 """Layered elastic responses from Python against the CLI (`irme respond`) on the shared
 reference cases (tests/data/lea/cases.json)."""
 import json
+import math
 
 import numpy as np
 import pytest
@@ -140,3 +141,51 @@ def test_batch_dict_gives_one_responses_per_case(cli, lea_cases, tmp_path):
         irme.respond(batch)
     assert str(e.value) == cli_error(cli("respond", path, check=False))
     assert str(e.value).startswith("/cases/1/layers/0/poisson")
+
+
+TWO_LAYERS = [{"thickness": 0.1, "modulus": 5e9, "poisson": 0.35}, {"modulus": 1e8, "poisson": 0.35}]
+ONE_LOAD = [{"force": 40e3, "pressure": 700e3}]
+
+
+@pytest.mark.parametrize("moduli, poisson", [
+    ([1e14, 1e8], None),            # above 1e13 Pa: solved before (0.051 m)
+    ([1e3, 1e-3], None),            # below 1 kPa: a 2.4e6 m deflection before
+    ([5e9, 999.0], None),
+    ([-5e9, 1e8], None),
+    ([5e9, float("nan")], None),
+    (None, [0.35, 0.7]),
+    (None, [0.0, 0.35]),
+])
+def test_response_model_checks_new_properties_as_the_reader(cli, tmp_path, moduli, poisson):
+    # ResponseModel.solve applies the respond reader's rules to the new values: the same field
+    # and message as irme.respond and `irme respond` (which also show the value as written).
+    model = irme.ResponseModel(irme.Case(TWO_LAYERS, ONE_LOAD, np.array([[0, 0, 0.0]])))
+    layers = [dict(L) for L in TWO_LAYERS]
+    for i, L in enumerate(layers):
+        if moduli is not None:
+            L["modulus"] = moduli[i]
+        if poisson is not None:
+            L["poisson"] = poisson[i]
+    with pytest.raises(ValueError) as e:
+        model.solve(moduli_Pa=moduli, poisson=poisson)
+    got = str(e.value)
+    if not math.isnan((moduli or [0, 0])[1]):
+        path = tmp_path / "case.json"
+        path.write_text(json.dumps({"layers": layers, "loads": ONE_LOAD, "points": [{"z": 0}]}))
+        expected = cli_error(cli("respond", path, check=False))
+        with pytest.raises(ValueError) as one_shot:
+            irme.respond(layers, ONE_LOAD, [{"z": 0}])
+        assert str(one_shot.value) == expected
+        # the reader adds the value as written in the file: "got 1e+14 (1e14)"
+        assert got == expected or expected.startswith(got + " ("), (got, expected)
+    else:  # a NaN cannot be written in a JSON file
+        assert got == "/layers/1/modulus: modulus must be between 1 kPa and 1e13 Pa, got nan"
+    # the model still solves with good values
+    assert model.solve(moduli_Pa=[5e9, 1e8]).displacement_m[0, 2] > 0
+
+
+def test_response_model_accepts_the_range_limits():
+    model = irme.ResponseModel(irme.Case(TWO_LAYERS, ONE_LOAD, np.array([[0, 0, 0.0]])))
+    for moduli in ([1e13, 1e8], [1e4, 1e3]):
+        r = model.solve(moduli_Pa=moduli)
+        assert np.isfinite(r.displacement_m).all()

@@ -69,11 +69,8 @@ Layer parse_layer(const json& L, const std::string& w, bool last) {
   const materials::LayerCommon common = materials::read_layer_common(L, w, last, materials::kRespondLayerRules);
   Layer layer;
   layer.thickness_m = last ? kHalfSpace : common.thickness_m;
-  layer.modulus_Pa = positive_quantity(L, "modulus", Dimension::stress_Pa, w, "modulus");
-  if (!kModulusRange_Pa.contains(layer.modulus_Pa)) {
-    throw InputError(child_pointer(w, "modulus"), fmt::format("modulus must be {}, got {} ({})", kModulusRange_Pa.text,
-                                                              show(layer.modulus_Pa), L.at("modulus").dump()));
-  }
+  layer.modulus_Pa = io::quantity(L, "modulus", Dimension::stress_Pa, w);
+  check_layer_modulus(layer.modulus_Pa, child_pointer(w, "modulus"), L.at("modulus").dump());
   layer.poisson = common.poisson;
   if (!last) layer.interface_below = response_interface(common.interface_below, child_pointer(w, "interface_below"));
   return layer;
@@ -139,6 +136,44 @@ nlohmann::ordered_json tensor_json(const SymmetricTensor& t) {
 
 }  // namespace
 
+void check_layer_modulus(double modulus_Pa, const std::string& field, const std::string& given) {
+  const std::string as_given = given.empty() ? std::string() : " (" + given + ")";
+  if (!(modulus_Pa > 0.0) && !std::isnan(modulus_Pa)) {
+    throw InputError(field, fmt::format("modulus must be positive, got {}{}", show(modulus_Pa), as_given));
+  }
+  if (!kModulusRange_Pa.contains(modulus_Pa)) {
+    throw InputError(field,
+                     fmt::format("modulus must be {}, got {}{}", kModulusRange_Pa.text, show(modulus_Pa), as_given));
+  }
+}
+
+void validate_respond_structure(const Structure& structure, const std::string& where) {
+  for (std::size_t i = 0; i < structure.layers.size(); ++i) {
+    check_layer_modulus(structure.layers[i].modulus_Pa,
+                        child_pointer(child_pointer(child_pointer(where, "layers"), i), "modulus"));
+  }
+  try {
+    structure.validate();
+  } catch (const InputError& e) {
+    rethrow_with_prefix(e, where);
+  }
+}
+
+void check_finite_responses(const std::vector<PointResponse>& responses, const std::string& where) {
+  for (std::size_t p = 0; p < responses.size(); ++p) {
+    const auto& x = responses[p];
+    bool ok = true;
+    for (double v : x.displacement_m) ok = ok && std::isfinite(v);
+    for (double v : x.principal_stress_Pa) ok = ok && std::isfinite(v);
+    for (double v : x.principal_strain) ok = ok && std::isfinite(v);
+    if (!ok) {
+      throw NumericalError(fmt::format("{}/points/{}: the response is not finite (the layer moduli, thicknesses or "
+                                       "load are too far apart for double precision); nothing written",
+                                       where, p));
+    }
+  }
+}
+
 RespondCase parse_respond_case(const json& j, const std::string& where) {
   io::check_keys(j, {"layers", "loads", "points"}, where);
   RespondCase c;
@@ -183,18 +218,7 @@ std::vector<PointResponse> solve_respond_case(const RespondCase& c, const Solver
   } catch (const InputError& e) {
     rethrow_with_prefix(e, c.where);
   }
-  for (std::size_t p = 0; p < r.size(); ++p) {
-    const auto& x = r[p];
-    bool ok = true;
-    for (double v : x.displacement_m) ok = ok && std::isfinite(v);
-    for (double v : x.principal_stress_Pa) ok = ok && std::isfinite(v);
-    for (double v : x.principal_strain) ok = ok && std::isfinite(v);
-    if (!ok) {
-      throw NumericalError(fmt::format("{}/points/{}: the response is not finite (the layer moduli, thicknesses or "
-                                       "load are too far apart for double precision); nothing written",
-                                       c.where, p));
-    }
-  }
+  check_finite_responses(r, c.where);
   return r;
 }
 

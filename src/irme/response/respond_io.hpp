@@ -40,6 +40,22 @@ RespondCase parse_respond_case(const nlohmann::json& j, const std::string& where
 // Parses a whole input file (single case or batch).
 RespondInput parse_respond_input(const nlohmann::json& j);
 
+// The respond reader's rule for a layer modulus (docs/respond-format.md): positive, and
+// between 1 kPa and 1e13 Pa (kModulusRange_Pa; a NaN is outside it). Throws InputError at `field`
+// ("/layers/<i>/modulus") naming the value; `given`, if not empty, is the value as written in the
+// input, shown in parentheses after the number.
+void check_layer_modulus(double modulus_Pa, const std::string& field, const std::string& given = "");
+
+// What the reader guarantees of a case's structure, for a structure whose moduli or Poisson's
+// ratios were changed after it was read (the Python ResponseModel.solve): every layer's modulus
+// by check_layer_modulus, then Structure::validate() (ν, thicknesses, interfaces, the ratio of
+// the moduli). Errors name "<where>/layers/<i>/<field>".
+void validate_respond_structure(const Structure& structure, const std::string& where = "");
+
+// Throws irme::NumericalError naming "<where>/points/<i>" if a response is not finite, as
+// solve_respond_case does (for the responses of a cached ResponseModel).
+void check_finite_responses(const std::vector<PointResponse>& responses, const std::string& where = "");
+
 // Solves one case; InputErrors from the engine (e.g. a point's layer) are re-thrown with the
 // case's pointer prefixed. Throws irme::NumericalError if a result is not finite (exit 3).
 std::vector<PointResponse> solve_respond_case(const RespondCase& c, const SolverOptions& o = {});
