@@ -37,12 +37,12 @@ double finite_modulus(double E, double T, double lt) {
   return E;
 }
 
-mat::BeamTest beam(double T, double f, double strain, double phi) {
-  check_temperature(T);
-  check_positive(f, "frequency_Hz", "frequency");
-  check_positive(strain, "strain_microstrain", "strain (microstrain)");
-  check_positive(phi, "shift_factor", "shift factor");
-  return {T, f, strain, phi};
+// The beam functions go through `irme fatigue-test`'s checks (materials::checked_*), naming the
+// Python arguments.
+const mat::BeamTestFields& beam_fields() {
+  static const mat::BeamTestFields f{"temperature_C", "frequency_Hz", "strain_microstrain", "shift_factor",
+                                     "ratio",         "cycles",       "fatigue.alpha0"};
+  return f;
 }
 
 }  // namespace
@@ -182,14 +182,12 @@ void bind_materials(py::module_& m) {
         [](const mat::MasterCurve& mc, const mat::FatigueModel& f, double temperature_C, double frequency_Hz,
            double strain_microstrain, py::array_t<double, py::array::c_style | py::array::forcecast> cycles,
            double shift_factor) {
-          const auto b = beam(temperature_C, frequency_Hz, strain_microstrain, shift_factor);
+          const mat::BeamTest b{temperature_C, frequency_Hz, strain_microstrain, shift_factor};
           std::vector<double> n(cycles.data(), cycles.data() + cycles.size());
-          for (double c : n)
-            if (!(c >= 0.0 && std::isfinite(c))) throw InputError("cycles", fmt::format("cycles must be >= 0, got {}", c));
           std::vector<mat::BeamPoint> pts;
           {
             py::gil_scoped_release release;
-            pts = mat::beam_response(mc, f, b, n);
+            pts = mat::checked_beam_response(mc, f, b, n, beam_fields());
           }
           std::vector<double> E, ratio, damage;
           for (const auto& p : pts) {
@@ -207,18 +205,20 @@ void bind_materials(py::module_& m) {
         py::arg("master_curve"), py::arg("fatigue"), py::arg("temperature_C"), py::arg("frequency_Hz"),
         py::arg("strain_microstrain"), py::arg("cycles"), py::kw_only(), py::arg("shift_factor") = 1.0,
         "Constant-strain 4PB beam (continuous time hardening, closed form): dict of arrays cycles, "
-        "stiffness_MPa, stiffness_ratio (E/Ei), damage at the given cycle counts (load cycles).");
+        "stiffness_MPa, stiffness_ratio (E/Ei), damage at the given cycle counts (load cycles). The checks of "
+        "`irme fatigue-test`; a count at which the damage would reach 1 (the stiffness its floor 10^delta) "
+        "raises ValueError.");
   m.def("cycles_to_stiffness_ratio",
         py::vectorize([](const mat::MasterCurve* mc, const mat::FatigueModel* f, double temperature_C,
                          double frequency_Hz, double strain_microstrain, double ratio, double shift_factor) {
-          const auto b = beam(temperature_C, frequency_Hz, strain_microstrain, shift_factor);
-          if (!(ratio > 0.0 && ratio < 1.0))
-            throw InputError("ratio", fmt::format("stiffness ratio must be in (0, 1), got {}", ratio));
-          return mat::cycles_to_stiffness_ratio(*mc, *f, b, ratio);
+          const mat::BeamTest b{temperature_C, frequency_Hz, strain_microstrain, shift_factor};
+          return mat::checked_cycles_to_stiffness_ratio(*mc, *f, b, ratio, beam_fields());
         }),
         py::arg("master_curve"), py::arg("fatigue"), py::arg("temperature_C"), py::arg("frequency_Hz"),
         py::arg("strain_microstrain"), py::arg("ratio") = 0.5, py::kw_only(), py::arg("shift_factor") = 1.0,
-        "Cycles for a constant-strain beam to fall to stiffness ratio E/Ei = ratio (exact); vectorised.");
+        "Cycles for a constant-strain beam to fall to stiffness ratio E/Ei = ratio (exact); vectorised. The "
+        "checks of `irme fatigue-test --until-stiffness-ratio`: a ratio below the floor 10^delta/Ei raises "
+        "ValueError.");
 }
 
 }  // namespace irme::python

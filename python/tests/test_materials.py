@@ -103,3 +103,51 @@ def test_errors_carry_the_cli_message(cli, material):
     with pytest.raises(ValueError) as e:
         irme.read_material(str(bad))
     assert str(e.value) == expected
+
+
+def fatigue_test_error(cli, tmp_path, *options):
+    """The CLI's message for `irme fatigue-test TOP <options>` (exit 2)."""
+    return cli_error(cli("fatigue-test", TOP, *map(str, options), "-o", tmp_path / "beam.csv", check=False))
+
+
+def test_beam_refuses_a_stiffness_below_the_floor_as_the_cli(cli, material, tmp_path):
+    # hvs-top-lift at 20 C, 10 Hz: Ei = 8938 MPa, the floor 10^delta = 200 MPa is ratio 0.02238.
+    mc, fat = material.master_curve, material.fatigue
+    base = ("--temperature", 20, "--frequency", 10, "--strain", 400)
+    for ratio, damage in ((0.02, "1.03"), (0.01, "1.212"), (0.001, "1.818")):
+        expected = fatigue_test_error(cli, tmp_path, *base, "--until-stiffness-ratio", ratio)
+        assert f"needs damage {damage} >= 1" in expected and "10^delta = 200 MPa" in expected
+        with pytest.raises(ValueError) as e:
+            irme.cycles_to_stiffness_ratio(mc, fat, 20, 10, 400, ratio=ratio)
+        assert str(e.value).replace("ratio: ", "--until-stiffness-ratio: ", 1) == expected
+    # just above the floor: a damage below 1, a stiffness above 10^delta
+    n = irme.cycles_to_stiffness_ratio(mc, fat, 20, 10, 400, ratio=0.0224)
+    b = irme.beam_curve(mc, fat, 20, 10, 400, np.array([1e5, n]))
+    assert b["damage"][-1] < 1 and b["stiffness_MPa"][-1] >= 10 ** mc.delta
+    # cycles past the count at which the damage reaches 1: refused, naming the count
+    for cycles in ([1e5, 3e7], [1e12], [1e5, 1e9, 1e12]):
+        with pytest.raises(ValueError) as e:
+            irme.beam_curve(mc, fat, 20, 10, 400, np.array(cycles))
+        msg = str(e.value)
+        assert msg.startswith(f"cycles: {next(c for c in cycles if c > n):.0f} cycles needs damage "), msg
+        assert "the damaged master curve cannot fall below 10^delta = 200 MPa" in msg
+        assert "the beam reaches damage 1 after" in msg
+
+
+def test_beam_has_the_cli_checks_of_the_conditions(cli, material, tmp_path):
+    mc, fat = material.master_curve, material.fatigue
+    cases = [  # (CLI options, Python arguments T, f, strain, shift_factor, the Python name, the CLI option)
+        (("--temperature=400", "--frequency=10", "--strain=400"), (400, 10, 400, 1), "temperature_C", "--temperature"),
+        (("--temperature=20", "--frequency=10000000", "--strain=400"), (20, 1e7, 400, 1), "frequency_Hz",
+         "--frequency"),
+        (("--temperature=20", "--frequency=10", "--strain=-5"), (20, 10, -5, 1), "strain_microstrain", "--strain"),
+        (("--temperature=20", "--frequency=10", "--strain=400", "--shift-factor=0"), (20, 10, 400, 0),
+         "shift_factor", "--shift-factor"),
+    ]
+    for options, (T, f, strain, phi), name, option in cases:
+        expected = fatigue_test_error(cli, tmp_path, *options)
+        for call in (lambda: irme.cycles_to_stiffness_ratio(mc, fat, T, f, strain, 0.5, shift_factor=phi),
+                     lambda: irme.beam_curve(mc, fat, T, f, strain, np.array([10.0]), shift_factor=phi)):
+            with pytest.raises(ValueError) as e:
+                call()
+            assert str(e.value).replace(name + ": ", option + ": ", 1) == expected

@@ -15,6 +15,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/error_message.hpp"
+
 namespace irme::materials {
 namespace {
 
@@ -307,6 +309,51 @@ TEST(Beam, TemplatedDamageHasExactDerivatives) {
       EXPECT_NEAR(w.v, fd, 1e-6 * std::abs(fd) + 1e-12) << "parameter " << k << " cycles " << cycles;
     }
   }
+}
+
+// The checked beam functions (the rules of `irme fatigue-test`, for the Python module): the
+// damage stays below 1, i.e. the stiffness above the master curve's floor 10^delta.
+TEST(Beam, CheckedFunctionsRefuseADamageOfOneOrMore) {
+  using irme::test::message_of;
+  const MasterCurve m = top_curve();
+  const FatigueModel f = top_fatigue();
+  const BeamTest b{20.0, 10.0, 400.0, 1.0};
+  const BeamCondition cond = beam_condition(m, b);
+  const double floor_ratio = std::pow(10.0, -cond.span);  // E/Ei at damage 1
+  // above the floor: the unchecked value
+  const double ok = 1.01 * floor_ratio;
+  EXPECT_EQ(checked_cycles_to_stiffness_ratio(m, f, b, ok), cycles_to_stiffness_ratio(m, f, b, ok));
+  // at and below it: refused, naming the field
+  for (double ratio : {0.999 * floor_ratio, 0.5 * floor_ratio}) {
+    const std::string msg = message_of([&] { checked_cycles_to_stiffness_ratio(m, f, b, ratio); });
+    EXPECT_EQ(msg.rfind("--until-stiffness-ratio: stiffness ratio ", 0), 0u) << msg;
+    EXPECT_NE(msg.find(">= 1 at 20 C and 10 Hz: the damaged master curve cannot fall below 10^delta"),
+              std::string::npos) << msg;
+  }
+  // the curve: up to the count at damage 1, not past it
+  const double n1 = 1e6 * beam_MN_at_damage(cond, fatigue_parameters(f), b, 1.0);
+  const std::vector<double> below{1.0, 0.999 * n1};
+  const auto pts = checked_beam_response(m, f, b, below);
+  EXPECT_LT(pts.back().damage, 1.0);
+  EXPECT_GE(pts.back().stiffness_MPa, std::pow(10.0, m.delta));
+  const std::vector<double> past{1.0, 1.001 * n1};
+  BeamTestFields fields;
+  fields.cycles = "cycles";
+  const std::string msg = message_of([&] { checked_beam_response(m, f, b, past, fields); });
+  EXPECT_EQ(msg.rfind("cycles: ", 0), 0u) << msg;
+  EXPECT_NE(msg.find("the beam reaches damage 1 after"), std::string::npos) << msg;
+  // the conditions, with the caller's field names
+  fields.temperature = "temperature_C";
+  EXPECT_EQ(message_of([&] { check_beam_test(f, BeamTest{400.0, 10.0, 400.0, 1.0}, fields); }),
+            "temperature_C: temperature must be between -100 C and 300 C, got 400");
+  EXPECT_EQ(message_of([&] { check_beam_test(f, BeamTest{20.0, 10.0, 400.0, 0.0}); }),
+            "--shift-factor: shift factor must be positive, got 0");
+  FatigueModel steep = f;
+  steep.alpha0 = 5.0;
+  steep.alpha1 = 0.5;
+  EXPECT_EQ(message_of([&] { check_beam_test(steep, BeamTest{20.0, 10.0, 400.0, 1.0}); })
+                .rfind("/fatigue/alpha0: the damage exponent a = exp(alpha0 + alpha1*T)", 0),
+            0u);
 }
 
 }  // namespace

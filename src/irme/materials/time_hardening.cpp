@@ -4,6 +4,11 @@
 #include <numeric>
 #include <stdexcept>
 
+#include <fmt/core.h>
+
+#include "irme/core/error.hpp"
+#include "irme/core/ranges.hpp"
+
 namespace irme::materials {
 
 double damage_after_block(const FatigueModel& fatigue, double damage, double delta_MN,
@@ -93,6 +98,88 @@ double cycles_to_stiffness_ratio(const MasterCurve& master_curve, const FatigueM
   const BeamCondition cond = beam_condition(master_curve, beam);
   const double damage = -std::log10(ratio) / cond.span;
   return 1e6 * beam_MN_at_damage(cond, fatigue_parameters(fatigue), beam, damage);
+}
+
+void check_beam_test(const FatigueModel& fatigue, const BeamTest& beam, const BeamTestFields& fields) {
+  const double T = beam.temperature_C;
+  if (!(T > -273.15)) {
+    throw InputError(fields.temperature,
+                     fmt::format("temperature must be above absolute zero (-273.15 C), got {}", T));
+  }
+  if (!kTemperatureRange_C.contains(T)) {
+    throw InputError(fields.temperature, fmt::format("temperature must be {}, got {}", kTemperatureRange_C.text, T));
+  }
+  const double f = beam.frequency_Hz;
+  if (!(f > 0.0)) throw InputError(fields.frequency, fmt::format("frequency must be positive, got {}", f));
+  if (!kFrequencyRange_Hz.contains(f)) {
+    throw InputError(fields.frequency, fmt::format("frequency must be {}, got {}", kFrequencyRange_Hz.text, f));
+  }
+  if (!(beam.strain_microstrain > 0.0 && std::isfinite(beam.strain_microstrain))) {
+    throw InputError(fields.strain,
+                     fmt::format("strain (microstrain) must be positive, got {}", beam.strain_microstrain));
+  }
+  if (!(beam.shift_factor > 0.0 && std::isfinite(beam.shift_factor))) {
+    throw InputError(fields.shift_factor, fmt::format("shift factor must be positive, got {}", beam.shift_factor));
+  }
+  // alpha0 and alpha1 are each in range, but together they may still make a = exp(alpha0 +
+  // alpha1*T) absurd at this temperature.
+  if (const double a = damage_exponent(fatigue, T); !(a >= 1e-3 && a <= 1e3)) {
+    throw InputError(fields.damage_exponent,
+                     fmt::format("the damage exponent a = exp(alpha0 + alpha1*T) = exp({} + {}*{}) = {:.4g} at "
+                                 "{} C is outside [0.001, 1000]",
+                                 fatigue.alpha0, fatigue.alpha1, T, a, T));
+  }
+}
+
+void check_beam_damage_below_one(const MasterCurve& master_curve, const BeamTest& beam, double damage,
+                                 const std::string& field, const std::string& what, const std::string& note) {
+  if (damage < 1.0) return;
+  const BeamCondition cond = beam_condition(master_curve, beam);
+  throw InputError(field, fmt::format("{} needs damage {:.4g} >= 1 at {} C and {} Hz: the damaged master curve "
+                                      "cannot fall below 10^delta = {:.4g} MPa (ratio {:.4g} of Ei = {:.4g} MPa){}",
+                                      what, damage, beam.temperature_C, beam.frequency_Hz,
+                                      std::pow(10.0, master_curve.delta), std::pow(10.0, -cond.span),
+                                      cond.intact_modulus_MPa, note.empty() ? note : "; " + note));
+}
+
+double checked_cycles_to_stiffness_ratio(const MasterCurve& master_curve, const FatigueModel& fatigue,
+                                         const BeamTest& beam, double ratio, const BeamTestFields& fields) {
+  check_beam_test(fatigue, beam, fields);
+  if (!(ratio > 0.0 && ratio < 1.0)) {
+    throw InputError(fields.ratio, fmt::format("stiffness ratio must be in (0, 1), got {}", ratio));
+  }
+  const BeamCondition cond = beam_condition(master_curve, beam);
+  check_beam_damage_below_one(master_curve, beam, -std::log10(ratio) / cond.span, fields.ratio,
+                              fmt::format("stiffness ratio {}", ratio));
+  const double n = cycles_to_stiffness_ratio(master_curve, fatigue, beam, ratio);
+  if (!(std::isfinite(n) && n > 0.0)) {
+    // Overflow (a vanishing strain) or underflow (an absurd one) of the fatigue law.
+    throw InputError(fields.strain,
+                     fmt::format("the fatigue law gives {} cycles to stiffness ratio {} at {} microstrain, {} C and "
+                                 "{} Hz: the strain (or shift factor) is outside any usable range",
+                                 n, ratio, beam.strain_microstrain, beam.temperature_C, beam.frequency_Hz));
+  }
+  return n;
+}
+
+std::vector<BeamPoint> checked_beam_response(const MasterCurve& master_curve, const FatigueModel& fatigue,
+                                             const BeamTest& beam, std::span<const double> cycles,
+                                             const BeamTestFields& fields) {
+  check_beam_test(fatigue, beam, fields);
+  for (double c : cycles) {
+    if (!(c >= 0.0 && std::isfinite(c))) throw InputError(fields.cycles, fmt::format("cycles must be >= 0, got {}", c));
+  }
+  auto points = beam_response(master_curve, fatigue, beam, cycles);
+  for (const auto& p : points) {
+    if (!(p.damage < 1.0)) {
+      // The count at which the stiffness reaches 10^delta, for the message.
+      const BeamCondition cond = beam_condition(master_curve, beam);
+      const double at_one = 1e6 * beam_MN_at_damage(cond, fatigue_parameters(fatigue), beam, 1.0);
+      check_beam_damage_below_one(master_curve, beam, p.damage, fields.cycles, fmt::format("{} cycles", p.cycles),
+                                  fmt::format("the beam reaches damage 1 after {:.4g} cycles", at_one));
+    }
+  }
+  return points;
 }
 
 std::vector<BeamPoint> beam_response_stepped(const MasterCurve& master_curve, const FatigueModel& fatigue,

@@ -31,6 +31,7 @@
 #include <cmath>
 #include <limits>
 #include <span>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -234,6 +235,47 @@ std::vector<BeamPoint> beam_response(const MasterCurve& master_curve, const Fati
 // exact closed form. Throws std::invalid_argument for a ratio outside (0, 1).
 double cycles_to_stiffness_ratio(const MasterCurve& master_curve, const FatigueModel& fatigue,
                                  const BeamTest& beam, double ratio);
+
+// ---------------------------------------------------------------------------------------------
+// The checks of a simulated beam test (`irme fatigue-test`), for every caller that takes a beam's
+// conditions from a user (the Python module's beam_curve and cycles_to_stiffness_ratio). Errors are
+// irme::InputError naming the caller's field for each value: the CLI's options by default.
+struct BeamTestFields {
+  std::string temperature = "--temperature";
+  std::string frequency = "--frequency";
+  std::string strain = "--strain";
+  std::string shift_factor = "--shift-factor";
+  std::string ratio = "--until-stiffness-ratio";
+  std::string cycles = "cycles";
+  std::string damage_exponent = "/fatigue/alpha0";  // the field blamed for an absurd a at the temperature
+};
+
+// The beam's conditions: temperature above absolute zero and in kTemperatureRange_C, frequency > 0
+// and in kFrequencyRange_Hz, strain > 0, shift factor > 0 (all finite), and the fatigue law's
+// damage exponent a = exp(alpha0 + alpha1*T) in [0.001, 1000] at the test temperature.
+void check_beam_test(const FatigueModel& fatigue, const BeamTest& beam, const BeamTestFields& fields = {});
+
+// The model's damage is below 1: the damaged master curve log10 E = log10 Ei − s·ω cannot fall
+// below its lower asymptote 10^delta. Throws InputError(field) for a damage >= 1 (or NaN), the
+// message starting with `what` ("stiffness ratio 0.01", "30000000 cycles") and ending with
+// "; <note>" if a note is given:
+//   stiffness ratio 0.01 needs damage 1.212 >= 1 at 20 C and 10 Hz: the damaged master curve cannot
+//   fall below 10^delta = 200 MPa (ratio 0.02238 of Ei = 8938 MPa)
+void check_beam_damage_below_one(const MasterCurve& master_curve, const BeamTest& beam, double damage,
+                                 const std::string& field, const std::string& what, const std::string& note = "");
+
+// cycles_to_stiffness_ratio after the checks of `irme fatigue-test --until-stiffness-ratio`:
+// check_beam_test, a ratio in (0, 1), its damage below 1 (check_beam_damage_below_one), and a
+// finite, positive number of cycles (the fatigue law neither overflows nor underflows).
+double checked_cycles_to_stiffness_ratio(const MasterCurve& master_curve, const FatigueModel& fatigue,
+                                         const BeamTest& beam, double ratio, const BeamTestFields& fields = {});
+
+// beam_response after check_beam_test, with cycles finite and >= 0, and every point's damage
+// below 1 (a count of cycles past the one at which the stiffness reaches 10^delta is refused,
+// naming that count: the model has no stiffness below its lower asymptote).
+std::vector<BeamPoint> checked_beam_response(const MasterCurve& master_curve, const FatigueModel& fatigue,
+                                             const BeamTest& beam, std::span<const double> cycles,
+                                             const BeamTestFields& fields = {});
 
 // Reference: the beam simulated by explicit time-hardening blocks (damage_after_block with MNp
 // at each block's starting modulus) on a logarithmic grid of `blocks_per_decade` blocks per
