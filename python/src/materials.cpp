@@ -37,6 +37,10 @@ double finite_modulus(double E, double T, double lt) {
   return E;
 }
 
+void check_positive_finite(double v, const char* field, const char* what) {
+  if (!(v > 0.0 && std::isfinite(v))) throw InputError(field, fmt::format("{} must be positive and finite, got {}", what, v));
+}
+
 // The beam functions go through `irme fatigue-test`'s checks (materials::checked_*), naming the
 // Python arguments.
 const mat::BeamTestFields& beam_fields() {
@@ -45,28 +49,76 @@ const mat::BeamTestFields& beam_fields() {
   return f;
 }
 
+// A reader error about a model's parameter, with the argument's name as the field ("/delta" ->
+// "delta") and, if the reader's message does not show it, the value.
+[[noreturn]] void rethrow_as_argument(const InputError& e, const nlohmann::json& j) {
+  std::string field = e.where();
+  if (!field.empty() && field.front() == '/') field.erase(0, 1);
+  std::string message = e.message();
+  if (message.find("got") == std::string::npos && j.contains(field) && j.at(field).is_number())
+    message += fmt::format(", got {}", j.at(field).get<double>());
+  throw InputError(field, message);
+}
+
+// The model objects through the material-file reader's checks (one rule for a file, a dict and
+// the constructors): the object as the reader would find it in a file, read back.
+mat::MasterCurve checked(const mat::MasterCurve& c) {
+  mat::AsphaltMaterial a;
+  a.master_curve = c;
+  const nlohmann::json j = mat::material_to_json(a).at("master_curve");
+  try {
+    return mat::master_curve_from_json(j, "");
+  } catch (const InputError& e) {
+    rethrow_as_argument(e, j);
+  }
+}
+mat::FatigueModel checked(const mat::FatigueModel& f) {
+  mat::AsphaltMaterial a;
+  a.fatigue = f;
+  const nlohmann::json j = mat::material_to_json(a).at("fatigue");
+  try {
+    return mat::fatigue_from_json(j, "");
+  } catch (const InputError& e) {
+    rethrow_as_argument(e, j);
+  }
+}
+
+// A parameter attribute whose setter checks the changed model as the constructor does.
+template <class Model>
+void checked_attribute(py::class_<Model>& cls, const char* name, double Model::*member) {
+  cls.def_property(
+      name, [member](const Model& m) { return m.*member; },
+      [member](Model& m, double v) {
+        Model changed = m;
+        changed.*member = v;
+        m = checked(changed);
+      });
+}
+
 }  // namespace
 
 void bind_materials(py::module_& m) {
-  py::class_<mat::MasterCurve>(m, "MasterCurve",
-                               "HMA stiffness master curve (seed paper Eqs 1-4): log10 E(MPa) = delta + alpha*(1 - "
-                               "damage)/(1 + exp(beta + gamma*log10 tr)); A, VTS for T in kelvin.")
+  py::class_<mat::MasterCurve> master_curve(
+      m, "MasterCurve",
+      "HMA stiffness master curve (seed paper Eqs 1-4): log10 E(MPa) = delta + alpha*(1 - damage)/(1 + exp(beta + "
+      "gamma*log10 tr)); A, VTS for T in kelvin. The parameters are checked as the material-file reader checks "
+      "them (at construction and when an attribute is set).");
+  master_curve
       .def(py::init([](double delta, double alpha, double beta, double gamma, double aT, double A, double VTS,
                        double reference_temperature_C, const std::string& loading_time) {
-             mat::MasterCurve c{delta, alpha, beta, gamma, aT, A, VTS, reference_temperature_C, convention(loading_time)};
-             return c;
+             return checked(mat::MasterCurve{delta, alpha, beta, gamma, aT, A, VTS, reference_temperature_C,
+                                             convention(loading_time)});
            }),
            py::arg("delta"), py::arg("alpha"), py::arg("beta"), py::arg("gamma"), py::arg("aT"),
            py::arg("A") = 9.6307, py::arg("VTS") = -3.5047, py::arg("reference_temperature_C") = 20.0,
-           py::arg("loading_time") = "1/(2*pi*f)")
-      .def_readwrite("delta", &mat::MasterCurve::delta)
-      .def_readwrite("alpha", &mat::MasterCurve::alpha)
-      .def_readwrite("beta", &mat::MasterCurve::beta)
-      .def_readwrite("gamma", &mat::MasterCurve::gamma)
-      .def_readwrite("aT", &mat::MasterCurve::aT)
-      .def_readwrite("A", &mat::MasterCurve::A)
-      .def_readwrite("VTS", &mat::MasterCurve::VTS)
-      .def_readwrite("reference_temperature_C", &mat::MasterCurve::reference_temperature_C)
+           py::arg("loading_time") = "1/(2*pi*f)");
+  for (const auto& [name, member] : {std::pair{"delta", &mat::MasterCurve::delta}, std::pair{"alpha", &mat::MasterCurve::alpha},
+                                     std::pair{"beta", &mat::MasterCurve::beta}, std::pair{"gamma", &mat::MasterCurve::gamma},
+                                     std::pair{"aT", &mat::MasterCurve::aT}, std::pair{"A", &mat::MasterCurve::A},
+                                     std::pair{"VTS", &mat::MasterCurve::VTS},
+                                     std::pair{"reference_temperature_C", &mat::MasterCurve::reference_temperature_C}})
+    checked_attribute(master_curve, name, member);
+  master_curve
       .def_property_readonly("loading_time",
                              [](const mat::MasterCurve& c) { return mat::loading_time_convention_name(c.loading_time); })
       .def("modulus_MPa",
@@ -114,23 +166,26 @@ void bind_materials(py::module_& m) {
                            mat::loading_time_convention_name(c.loading_time));
       });
 
-  py::class_<mat::FatigueModel>(m, "FatigueModel",
-                                "CalME fatigue law (seed paper Eqs 4-6): damage = (MN/(phi*MNp))^a, a = exp(alpha0 + "
-                                "alpha1*T), MNp = A*(ue/ue_ref)^beta*(E/E_ref)^gamma*(Ei/E_ref)^delta.")
-      .def(py::init([](double A, double alpha0, double beta, double gamma, double alpha1, double delta,
-                       double strain_ref_microstrain, double E_ref_MPa) {
-             return mat::FatigueModel{A, alpha0, alpha1, beta, gamma, delta, strain_ref_microstrain, E_ref_MPa};
-           }),
-           py::arg("A"), py::arg("alpha0"), py::arg("beta"), py::arg("gamma"), py::arg("alpha1") = 0.0,
-           py::arg("delta") = 0.0, py::arg("strain_ref_microstrain") = 200.0, py::arg("E_ref_MPa") = 3000.0)
-      .def_readwrite("A", &mat::FatigueModel::A)
-      .def_readwrite("alpha0", &mat::FatigueModel::alpha0)
-      .def_readwrite("alpha1", &mat::FatigueModel::alpha1)
-      .def_readwrite("beta", &mat::FatigueModel::beta)
-      .def_readwrite("gamma", &mat::FatigueModel::gamma)
-      .def_readwrite("delta", &mat::FatigueModel::delta)
-      .def_readwrite("strain_ref_microstrain", &mat::FatigueModel::strain_ref_microstrain)
-      .def_readwrite("E_ref_MPa", &mat::FatigueModel::E_ref_MPa)
+  py::class_<mat::FatigueModel> fatigue_model(
+      m, "FatigueModel",
+      "CalME fatigue law (seed paper Eqs 4-6): damage = (MN/(phi*MNp))^a, a = exp(alpha0 + alpha1*T), MNp = "
+      "A*(ue/ue_ref)^beta*(E/E_ref)^gamma*(Ei/E_ref)^delta. The parameters are checked as the material-file "
+      "reader checks them (at construction and when an attribute is set).");
+  fatigue_model.def(py::init([](double A, double alpha0, double beta, double gamma, double alpha1, double delta,
+                                double strain_ref_microstrain, double E_ref_MPa) {
+                      return checked(
+                          mat::FatigueModel{A, alpha0, alpha1, beta, gamma, delta, strain_ref_microstrain, E_ref_MPa});
+                    }),
+                    py::arg("A"), py::arg("alpha0"), py::arg("beta"), py::arg("gamma"), py::arg("alpha1") = 0.0,
+                    py::arg("delta") = 0.0, py::arg("strain_ref_microstrain") = 200.0, py::arg("E_ref_MPa") = 3000.0);
+  for (const auto& [name, member] :
+       {std::pair{"A", &mat::FatigueModel::A}, std::pair{"alpha0", &mat::FatigueModel::alpha0},
+        std::pair{"alpha1", &mat::FatigueModel::alpha1}, std::pair{"beta", &mat::FatigueModel::beta},
+        std::pair{"gamma", &mat::FatigueModel::gamma}, std::pair{"delta", &mat::FatigueModel::delta},
+        std::pair{"strain_ref_microstrain", &mat::FatigueModel::strain_ref_microstrain},
+        std::pair{"E_ref_MPa", &mat::FatigueModel::E_ref_MPa}})
+    checked_attribute(fatigue_model, name, member);
+  fatigue_model
       .def("allowable_MN",
            py::vectorize([](const mat::FatigueModel* f, double strain_microstrain, double E_MPa, double Ei_MPa) {
              check_positive(strain_microstrain, "strain_microstrain", "strain (microstrain)");
@@ -146,13 +201,26 @@ void bind_materials(py::module_& m) {
       .def("damage_after_block",
            py::vectorize([](const mat::FatigueModel* f, double damage, double delta_MN, double strain_microstrain,
                             double E_MPa, double Ei_MPa, double temperature_C, double shift_factor) {
+             check_damage(damage);
+             if (!(delta_MN >= 0.0 && std::isfinite(delta_MN)))
+               throw InputError("delta_MN", fmt::format("the loads of the block (millions) must be >= 0 and finite, "
+                                                        "got {}", delta_MN));
+             // A strain <= 0 (compression) does no damage; only a number is required.
+             if (!std::isfinite(strain_microstrain))
+               throw InputError("strain_microstrain",
+                                fmt::format("strain (microstrain) must be a finite number, got {}", strain_microstrain));
+             check_positive_finite(E_MPa, "E_MPa", "modulus");
+             check_positive_finite(Ei_MPa, "Ei_MPa", "intact modulus");
+             check_temperature(temperature_C);
+             check_positive_finite(shift_factor, "shift_factor", "shift factor");
              return mat::damage_after_block(*f, damage, delta_MN, strain_microstrain, E_MPa, Ei_MPa, temperature_C,
                                             shift_factor);
            }),
            py::arg("damage"), py::arg("delta_MN"), py::arg("strain_microstrain"), py::arg("E_MPa"), py::arg("Ei_MPa"),
            py::arg("temperature_C"), py::arg("shift_factor") = 1.0,
            "Time-hardening damage after delta_MN million loads under constant conditions (capped at 0.999); "
-           "vectorised.")
+           "vectorised. damage in [0, 1), delta_MN >= 0, E_MPa, Ei_MPa and shift_factor > 0 (a strain <= 0 "
+           "does no damage); anything else raises ValueError naming the argument.")
       .def("to_dict", [](const mat::FatigueModel& f) {
         mat::AsphaltMaterial a;
         a.fatigue = f;

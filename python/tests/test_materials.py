@@ -151,3 +151,92 @@ def test_beam_has_the_cli_checks_of_the_conditions(cli, material, tmp_path):
             with pytest.raises(ValueError) as e:
                 call()
             assert str(e.value).replace(name + ": ", option + ": ", 1) == expected
+
+
+@pytest.mark.parametrize("args, field", [
+    (dict(damage=1.5), "damage"),
+    (dict(damage=-0.1), "damage"),
+    (dict(damage=float("nan")), "damage"),
+    (dict(delta_MN=-1.0), "delta_MN"),
+    (dict(delta_MN=float("inf")), "delta_MN"),
+    (dict(shift_factor=0.0), "shift_factor"),
+    (dict(shift_factor=-1.0), "shift_factor"),
+    (dict(shift_factor=float("nan")), "shift_factor"),
+    (dict(strain_microstrain=float("nan")), "strain_microstrain"),
+    (dict(E_MPa=0.0), "E_MPa"),
+    (dict(Ei_MPa=float("inf")), "Ei_MPa"),
+    (dict(temperature_C=-300.0), "temperature_C"),
+])
+def test_damage_after_block_refuses_bad_arguments(args, field):
+    fm = irme.FatigueModel(14.47997, 0.09845, -3.75102, -1.87551)
+    good = dict(damage=0.1, delta_MN=1.0, strain_microstrain=200.0, E_MPa=3000.0, Ei_MPa=6000.0, temperature_C=20.0)
+    assert 0.1 < fm.damage_after_block(**good) < 1
+    with pytest.raises(ValueError) as e:
+        fm.damage_after_block(**dict(good, **args))
+    value = next(iter(args.values()))
+    assert str(e.value).startswith(field + ": ") and str(e.value).endswith(f"got {value:g}"), str(e.value)
+    # in a vectorised call too
+    bad = dict(good, **{k: np.array([good.get(k, 1.0), v]) for k, v in args.items()})
+    with pytest.raises(ValueError, match="^" + field + ": "):
+        fm.damage_after_block(**bad)
+
+
+def test_damage_after_block_limits_that_stay_allowed():
+    fm = irme.FatigueModel(14.47997, 0.09845, -3.75102, -1.87551)
+    # no loads, or a compressive strain, do no damage; a fresh layer starts at 0
+    assert fm.damage_after_block(0.1, 0.0, 200, 3000, 6000, 20) == 0.1
+    assert fm.damage_after_block(0.1, 1.0, -50, 3000, 6000, 20) == 0.1
+    assert fm.damage_after_block(0.0, 1.0, 200, 3000, 6000, 20) > 0
+
+
+MC = dict(delta=2.301, alpha=1.855, beta=-0.3984, gamma=0.938905, aT=1.354133, A=9.6307, VTS=-3.5047)
+FAT = dict(A=14.47997, alpha0=0.09845, beta=-3.75102, gamma=-1.87551)
+
+
+@pytest.mark.parametrize("block, change", [
+    ("master_curve", dict(delta=float("nan"))),
+    ("master_curve", dict(delta=-200.0)),
+    ("master_curve", dict(alpha=0.0)),
+    ("master_curve", dict(alpha=99.0)),
+    ("master_curve", dict(A=400.0)),
+    ("master_curve", dict(reference_temperature_C=-300.0)),
+    ("master_curve", dict(aT=float("inf"))),
+    ("fatigue", dict(A=-1.0)),
+    ("fatigue", dict(alpha0=6.0)),
+    ("fatigue", dict(alpha1=float("nan"))),
+    ("fatigue", dict(beta=31.0)),
+    ("fatigue", dict(E_ref_MPa=0.0)),
+])
+def test_model_constructors_check_as_the_material_reader(block, change):
+    cls, params = (irme.MasterCurve, MC) if block == "master_curve" else (irme.FatigueModel, FAT)
+    mc_block = dict(MC, **change) if block == "master_curve" else MC
+    fat_block = dict(FAT, **change) if block == "fatigue" else FAT
+    with pytest.raises(ValueError) as reader:
+        irme.material_from_dict({"name": "x", "master_curve": mc_block, "fatigue": fat_block})
+    reader = str(reader.value)
+    (name, value), = change.items()
+    assert reader.startswith(f"/{block}/")
+    with pytest.raises(ValueError) as e:
+        cls(**dict(params, **change))
+    # the reader's rule and message, with the argument as the field (and the value if the reader omits it)
+    expected = reader[len(f"/{block}/"):]
+    if "got" not in expected:
+        expected += f", got {value:g}"
+    assert str(e.value) == expected
+    # setting the attribute is checked the same way, and leaves the model as it was
+    model = cls(**params)
+    with pytest.raises(ValueError) as e2:
+        setattr(model, name, value)
+    assert str(e2.value) == expected
+    assert model == cls(**params)
+
+
+def test_model_constructors_keep_valid_parameters_exactly(material):
+    mc, fat = material.master_curve, material.fatigue
+    assert irme.MasterCurve(**{k: getattr(mc, k) for k in ("delta", "alpha", "beta", "gamma", "aT", "A", "VTS",
+                                                            "reference_temperature_C", "loading_time")}) == mc
+    assert irme.FatigueModel(**{k: getattr(fat, k) for k in ("A", "alpha0", "beta", "gamma", "alpha1", "delta",
+                                                             "strain_ref_microstrain", "E_ref_MPa")}) == fat
+    c = irme.MasterCurve(**MC)
+    c.delta = 2.0
+    assert c.delta == 2.0 and c.modulus_MPa(20, 0.015) > 100

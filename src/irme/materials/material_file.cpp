@@ -26,6 +26,23 @@ double number_or(const json& object, std::string_view key, const std::string& wh
   return io::optional_number(object, key, where).value_or(fallback);
 }
 
+// A fatigue constant within [lo, hi]: beyond these the damage exponent a = exp(alpha0 + alpha1*T)
+// or MNp leaves the double range (alpha0 = 710 made a infinite, alpha0 = -30 made 1/a 1e13) and
+// every later failure would blame another value.
+double bounded(const json& object, std::string_view key, const std::string& where, double lo, double hi,
+               std::optional<double> fallback = std::nullopt) {
+  const auto v = io::optional_number(object, key, where);
+  if (!v && !fallback) throw InputError(io::child_pointer(where, key), "missing required field");
+  const double x = v ? *v : *fallback;
+  if (!(x >= lo && x <= hi)) {
+    throw InputError(io::child_pointer(where, key), fmt::format("must be between {:g} and {:g} (docs/materials.md), got {}",
+                                                                lo, hi, number_text(x)));
+  }
+  return x;
+}
+
+}  // namespace
+
 MasterCurve master_curve_from_json(const json& j, const std::string& where) {
   io::check_keys(j, {"delta", "alpha", "beta", "gamma", "aT", "A", "VTS", "reference_temperature_C",
                      "temperature_scale", "loading_time"},
@@ -82,21 +99,6 @@ MasterCurve master_curve_from_json(const json& j, const std::string& where) {
   return m;
 }
 
-// A fatigue constant within [lo, hi]: beyond these the damage exponent a = exp(alpha0 + alpha1*T)
-// or MNp leaves the double range (alpha0 = 710 made a infinite, alpha0 = -30 made 1/a 1e13) and
-// every later failure would blame another value.
-double bounded(const json& object, std::string_view key, const std::string& where, double lo, double hi,
-               std::optional<double> fallback = std::nullopt) {
-  const auto v = io::optional_number(object, key, where);
-  if (!v && !fallback) throw InputError(io::child_pointer(where, key), "missing required field");
-  const double x = v ? *v : *fallback;
-  if (!(x >= lo && x <= hi)) {
-    throw InputError(io::child_pointer(where, key), fmt::format("must be between {:g} and {:g} (docs/materials.md), got {}",
-                                                                lo, hi, number_text(x)));
-  }
-  return x;
-}
-
 FatigueModel fatigue_from_json(const json& j, const std::string& where) {
   io::check_keys(j, {"A", "alpha0", "alpha1", "beta", "gamma", "delta", "strain_ref_microstrain", "E_ref_MPa"},
                  where);
@@ -114,8 +116,6 @@ FatigueModel fatigue_from_json(const json& j, const std::string& where) {
   if (j.contains("E_ref_MPa")) f.E_ref_MPa = positive(j, "E_ref_MPa", where);
   return f;
 }
-
-}  // namespace
 
 std::string loading_time_convention_name(LoadingTimeConvention c) {
   return c == LoadingTimeConvention::inverse_angular_frequency ? "1/(2*pi*f)" : "1/f";

@@ -44,6 +44,11 @@ struct AsphaltMaterial {
 // Reads a material from JSON; `where` is the pointer of the object ("" for a whole file). Throws
 // irme::InputError naming the offending pointer and value.
 AsphaltMaterial material_from_json(const nlohmann::json& value, const std::string& where);
+// The "master_curve" and "fatigue" objects of a material, read with the same checks, for every
+// caller that gets a model's parameters elsewhere (the Python module's MasterCurve and
+// FatigueModel constructors); `where` is the object's JSON pointer.
+MasterCurve master_curve_from_json(const nlohmann::json& value, const std::string& where);
+FatigueModel fatigue_from_json(const nlohmann::json& value, const std::string& where);
 // Reads a material file; errors name "<file>: /pointer".
 AsphaltMaterial read_material_file(const std::filesystem::path& path);
 // The JSON object of a material (see above).
