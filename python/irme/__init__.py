@@ -113,7 +113,7 @@ def _cell(v):
     return "nan" if math.isnan(f) else repr(f)
 
 
-def _table(data):
+def _table(data, source="data"):
     """(header, rows of str) from a DataFrame or a dict of equal-length columns."""
     if _pd is not None and isinstance(data, _pd.DataFrame):
         header = [str(c) for c in data.columns]
@@ -125,7 +125,7 @@ def _table(data):
         raise TypeError("expected a path, a dict of columns or a pandas DataFrame, got " + type(data).__name__)
     lengths = {len(c) for c in columns}
     if len(lengths) > 1:
-        raise ValueError("data: the columns have different lengths: " +
+        raise ValueError(source + ": the columns have different lengths: " +
                          ", ".join(f"{h} ({len(c)})" for h, c in zip(header, columns)))
     n = lengths.pop() if lengths else 0
     rows = [[_cell(c[i]) for c in columns] for i in range(n)]
@@ -277,10 +277,11 @@ def calibrate(project, measured, *, parameters=("/shift_factor",), set=None, max
     (unless check=False).
     """
     if not _is_path(measured):
-        if _pd is not None and isinstance(measured, _pd.DataFrame):
-            measured = {c: measured[c].tolist() for c in measured.columns}
-        elif not isinstance(measured, dict):
+        if not (isinstance(measured, dict) or (_pd is not None and isinstance(measured, _pd.DataFrame))):
             raise TypeError("measured: expected a path, a dict of columns or a DataFrame")
+        # The cells as a CSV file holds them: read by the CLI's reader, with its rules and messages
+        # ("measured:<line>: column 'deflection_m': ..."; row i is line i + 2).
+        measured = ("measured", *_table(measured, "measured"))
     else:
         measured = os.fspath(measured)
     parameters = [parameters] if isinstance(parameters, str) else list(parameters)

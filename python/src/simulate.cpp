@@ -1,7 +1,11 @@
 // python/src/simulate.cpp — HVS simulation and calibration from a project (irme/simulate), through
 // the run_project / calibrate_project facade, and the design life (irme/design).
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 
 #include "common.hpp"
 #include "irme/core/error.hpp"
@@ -72,29 +76,52 @@ sim::Table csv_table(const std::string& text, const std::string& name) {
   return t;
 }
 
-std::vector<sim::DeflectionRow> measured_rows(py::object measured) {
-  if (py::isinstance<py::dict>(measured)) {
-    // Columns repetitions, load_kN, station, depth_m, deflection_m (the measured CSV's).
-    py::dict d = measured.cast<py::dict>();
-    for (const char* c : {"repetitions", "load_kN", "station", "depth_m", "deflection_m"})
-      if (!d.contains(c)) throw InputError("measured", std::string("missing column '") + c + "'");
-    auto num = [&](const char* c) {
-      return py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(d[c]);
-    };
-    const auto reps = num("repetitions"), load = num("load_kN"), depth = num("depth_m"), defl = num("deflection_m");
-    py::list stations = py::list(d["station"]);
-    const auto n = static_cast<std::size_t>(reps.size());
-    if (static_cast<std::size_t>(load.size()) != n || static_cast<std::size_t>(depth.size()) != n ||
-        static_cast<std::size_t>(defl.size()) != n || stations.size() != n)
-      throw InputError("measured", "the columns have different lengths");
-    std::vector<sim::DeflectionRow> rows;
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto k = static_cast<py::ssize_t>(i);
-      rows.push_back({reps.at(k), load.at(k) * 1e3, py::str(stations[i]).cast<std::string>(), depth.at(k), defl.at(k)});
+// Measured rows given as a table (a dict or DataFrame whose cells the package turned into the
+// text a CSV file would hold): read by the CLI's own reader, simulate::read_deflections_csv, from a
+// temporary CSV copy, so that a dict meets exactly the rules of a file (a NaN or inf deflection,
+// a negative depth, a missing column, ...). Errors and the rows' locations name `source` instead
+// of the copy: row i is "<source>:<i + 2>", its line in the CSV file.
+std::vector<sim::DeflectionRow> measured_rows(const std::string& source, const std::vector<std::string>& header,
+                                              const std::vector<std::vector<std::string>>& rows,
+                                              std::vector<std::string>& locations) {
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (rows[i].size() != header.size())
+      throw InputError(source + ":" + std::to_string(i + 2), "expected " + std::to_string(header.size()) +
+                                                                 " cells, got " + std::to_string(rows[i].size()));
+  std::string text = io::csv_line(header);
+  for (const auto& r : rows) text += io::csv_line(r);
+
+  std::string name = (fs::temp_directory_path() / "irme-measured-XXXXXX").string();
+  const int fd = ::mkstemp(name.data());
+  if (fd < 0) throw std::runtime_error("measured: cannot create a temporary file in " + fs::temp_directory_path().string());
+  struct Remove {
+    std::string path;
+    ~Remove() {
+      std::error_code ec;
+      fs::remove(path, ec);
     }
-    return rows;
+  } remove{name};
+  for (std::size_t done = 0; done < text.size();) {
+    const auto n = ::write(fd, text.data() + done, text.size() - done);
+    if (n <= 0) {
+      ::close(fd);
+      throw std::runtime_error("measured: cannot write the temporary file " + name);
+    }
+    done += static_cast<std::size_t>(n);
   }
-  return sim::read_deflections_csv(as_path(measured));
+  ::close(fd);
+
+  // "<copy>:<line>..." -> "<source>:<line>..."
+  const auto rename = [&](const std::string& where) {
+    return where.compare(0, name.size(), name) == 0 ? source + where.substr(name.size()) : where;
+  };
+  try {
+    auto out = sim::read_deflections_csv(name, &locations);
+    for (auto& l : locations) l = rename(l);
+    return out;
+  } catch (const InputError& e) {
+    throw InputError(rename(e.where()), e.message());
+  }
 }
 
 }  // namespace
@@ -126,8 +153,11 @@ void bind_simulate(py::module_& m) {
           auto [doc, dir] = project_document(project, sets, directory);
           std::vector<std::string> locations;
           std::vector<sim::DeflectionRow> rows;
-          if (py::isinstance<py::dict>(measured)) {
-            rows = measured_rows(measured);
+          if (py::isinstance<py::tuple>(measured)) {
+            // (source, header, rows of cells): a dict or DataFrame, through the file reader's rules.
+            const auto t = measured.cast<py::tuple>();
+            rows = measured_rows(t[0].cast<std::string>(), t[1].cast<std::vector<std::string>>(),
+                                 t[2].cast<std::vector<std::vector<std::string>>>(), locations);
           } else {
             rows = sim::read_deflections_csv(as_path(measured), &locations);
           }

@@ -111,3 +111,48 @@ def test_calibrate_equals_the_cli(cli, tmp_path):
     cols = {k: (v if k == "station" else np.array(v, float)) for k, v in cols.items()}
     r2 = irme.calibrate(PROJECT, cols, set=sets, as_frame=False)
     assert r2.parameters["/shift_factor"]["value"] == phi["value"]
+
+
+@pytest.mark.parametrize("column, bad", [
+    ("deflection_m", float("nan")),
+    ("deflection_m", float("inf")),
+    ("deflection_m", float("-inf")),
+    ("depth_m", -0.5),
+    ("load_kN", 0.0),
+    ("repetitions", float("nan")),
+])
+def test_calibrate_measured_columns_meet_the_file_rules(cli, tmp_path, column, bad):
+    # A dict of columns goes through the CLI's reader: the same message as for the CSV file, naming
+    # "measured:<line>" (row i is line i + 2) and the column, raised before any simulation.
+    rows = read_csv(MEASURED.read_text())[:20]
+    cols = {k: [x[k] for x in rows] for k in rows[0]}
+    cols = {k: (v if k == "station" else [float(x) for x in v]) for k, v in cols.items()}
+    cols[column][3] = bad
+    path = tmp_path / "m.csv"
+    with path.open("w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(list(cols))
+        for i in range(len(rows)):
+            w.writerow([cols[k][i] if k == "station" else repr(cols[k][i]) for k in cols])
+    expected = cli_error(cli("calibrate", PROJECT, "--measured", path, "-o", tmp_path / "out", check=False))
+    assert expected.startswith(f"{path}:5: column '{column}': ")
+    for measured in (cols, {k: np.array(v) if k != "station" else v for k, v in cols.items()}):
+        with pytest.raises(ValueError) as e:
+            irme.calibrate(PROJECT, measured)
+        assert str(e.value) == expected.replace(f"{path}:", "measured:", 1)
+    if irme.has_pandas():
+        import pandas as pd
+        with pytest.raises(ValueError) as e:
+            irme.calibrate(PROJECT, pd.DataFrame(cols))
+        assert str(e.value) == expected.replace(f"{path}:", "measured:", 1)
+
+
+def test_calibrate_measured_dict_errors_name_the_table(cli, tmp_path):
+    rows = read_csv(MEASURED.read_text())[:5]
+    cols = {k: [x[k] for x in rows] for k in rows[0] if k != "depth_m"}
+    with pytest.raises(ValueError, match="^measured: missing column 'depth_m'"):
+        irme.calibrate(PROJECT, cols)
+    cols = {k: [x[k] for x in rows] for k in rows[0]}
+    cols["load_kN"] = cols["load_kN"][:3]
+    with pytest.raises(ValueError, match="^measured: the columns have different lengths"):
+        irme.calibrate(PROJECT, cols)
