@@ -1,11 +1,8 @@
 // python/src/simulate.cpp — HVS simulation and calibration from a project (irme/simulate), through
 // the run_project / calibrate_project facade, and the design life (irme/design).
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <stdexcept>
 
 #include "common.hpp"
 #include "irme/core/error.hpp"
@@ -77,10 +74,10 @@ sim::Table csv_table(const std::string& text, const std::string& name) {
 }
 
 // Measured rows given as a table (a dict or DataFrame whose cells the package turned into the
-// text a CSV file would hold): read by the CLI's own reader, simulate::read_deflections_csv, from a
-// temporary CSV copy, so that a dict meets exactly the rules of a file (a NaN or inf deflection,
-// a negative depth, a missing column, ...). Errors and the rows' locations name `source` instead
-// of the copy: row i is "<source>:<i + 2>", its line in the CSV file.
+// text a CSV file would hold): read by the CLI's own reader of the measured file
+// (simulate::read_deflections, on that text), so that a dict meets exactly the rules of a file
+// (a NaN or inf deflection, a negative depth, a missing column, ...). Errors and the rows'
+// locations name `source`: row i is "<source>:<i + 2>", its line in the CSV file.
 std::vector<sim::DeflectionRow> measured_rows(const std::string& source, const std::vector<std::string>& header,
                                               const std::vector<std::vector<std::string>>& rows,
                                               std::vector<std::string>& locations) {
@@ -90,38 +87,7 @@ std::vector<sim::DeflectionRow> measured_rows(const std::string& source, const s
                                                                  " cells, got " + std::to_string(rows[i].size()));
   std::string text = io::csv_line(header);
   for (const auto& r : rows) text += io::csv_line(r);
-
-  std::string name = (fs::temp_directory_path() / "irme-measured-XXXXXX").string();
-  const int fd = ::mkstemp(name.data());
-  if (fd < 0) throw std::runtime_error("measured: cannot create a temporary file in " + fs::temp_directory_path().string());
-  struct Remove {
-    std::string path;
-    ~Remove() {
-      std::error_code ec;
-      fs::remove(path, ec);
-    }
-  } remove{name};
-  for (std::size_t done = 0; done < text.size();) {
-    const auto n = ::write(fd, text.data() + done, text.size() - done);
-    if (n <= 0) {
-      ::close(fd);
-      throw std::runtime_error("measured: cannot write the temporary file " + name);
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  ::close(fd);
-
-  // "<copy>:<line>..." -> "<source>:<line>..."
-  const auto rename = [&](const std::string& where) {
-    return where.compare(0, name.size(), name) == 0 ? source + where.substr(name.size()) : where;
-  };
-  try {
-    auto out = sim::read_deflections_csv(name, &locations);
-    for (auto& l : locations) l = rename(l);
-    return out;
-  } catch (const InputError& e) {
-    throw InputError(rename(e.where()), e.message());
-  }
+  return sim::read_deflections(io::parse_csv(text, source), &locations);
 }
 
 }  // namespace

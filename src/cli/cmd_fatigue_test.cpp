@@ -36,30 +36,10 @@ double number_option(const std::string& text, const char* option) {
 void run_fatigue_test(const FatigueTestOptions& o) {
   namespace m = irme::materials;
   const double T = irme::parse_temperature_C(o.temperature, "--temperature");
-  if (!(T > -273.15)) {
-    throw irme::InputError("--temperature", "temperature must be above absolute zero (-273.15 C), got " +
-                                                o.temperature);
-  }
-  if (!irme::kTemperatureRange_C.contains(T)) {
-    throw irme::InputError("--temperature", std::string("temperature must be ") + irme::kTemperatureRange_C.text +
-                                                ", got " + o.temperature);
-  }
   const double f = irme::parse_quantity(o.frequency, irme::Dimension::frequency_Hz, "--frequency");
-  if (!(f > 0.0)) throw irme::InputError("--frequency", "frequency must be positive, got " + o.frequency);
-  if (!irme::kFrequencyRange_Hz.contains(f)) {
-    throw irme::InputError("--frequency", std::string("frequency must be ") + irme::kFrequencyRange_Hz.text +
-                                              ", got " + o.frequency);
-  }
   const double strain = irme::parse_strain_microstrain(o.strain, "--strain");
-  if (!(strain > 0.0)) {
-    throw irme::InputError("--strain", "strain (microstrain) must be positive, got " + o.strain);
-  }
   const double phi = number_option(o.shift_factor, "--shift-factor");
-  if (!(phi > 0.0)) throw irme::InputError("--shift-factor", "shift factor must be positive, got " + o.shift_factor);
   const double ratio = irme::parse_fraction(o.until_ratio, "--until-stiffness-ratio");
-  if (!(ratio > 0.0 && ratio < 1.0)) {
-    throw irme::InputError("--until-stiffness-ratio", "stiffness ratio must be in (0, 1), got " + o.until_ratio);
-  }
   const double per_decade = number_option(o.points_per_decade, "--points-per-decade");
   if (!(per_decade >= 1.0 && per_decade <= 1000.0 && per_decade == std::floor(per_decade))) {
     throw irme::InputError("--points-per-decade", "expected an integer from 1 to 1000, got " + o.points_per_decade);
@@ -69,33 +49,13 @@ void run_fatigue_test(const FatigueTestOptions& o) {
 
   const auto material = m::read_material_file(o.material);
   const m::FatigueModel& fatigue = m::require_fatigue(material, o.material);
-  // The damage exponent at the test temperature: alpha0 and alpha1 are each in range, but
-  // together they may still make a = exp(alpha0 + alpha1*T) absurd at this temperature.
-  if (const double a = m::damage_exponent(fatigue, T); !(a >= 1e-3 && a <= 1e3)) {
-    throw irme::InputError(o.material + ": /fatigue/alpha0",
-                           fmt::format("the damage exponent a = exp(alpha0 + alpha1*T) = exp({} + {}*{}) = {:.4g} at "
-                                       "{} C is outside [0.001, 1000]",
-                                       fatigue.alpha0, fatigue.alpha1, T, a, T));
-  }
   const m::BeamTest beam{T, f, strain, phi};
+  m::BeamTestFields fields;  // the options' names, and the material file for the damage exponent
+  fields.damage_exponent = o.material + ": /fatigue/alpha0";
+  // The conditions' ranges, the damage below 1 at the ratio, a finite number of cycles: the
+  // library's checks, which the Python module's beam functions share.
+  const double n_end = m::checked_cycles_to_stiffness_ratio(material.master_curve, fatigue, beam, ratio, fields);
   const m::BeamCondition cond = m::beam_condition(material.master_curve, beam);
-  const double damage_end = -std::log10(ratio) / cond.span;
-  if (!(damage_end < 1.0)) {
-    throw irme::InputError(
-        "--until-stiffness-ratio",
-        fmt::format("stiffness ratio {} needs damage {:.4g} >= 1 at {} C and {} Hz: the damaged master curve "
-                    "cannot fall below 10^delta = {:.4g} MPa (ratio {:.4g} of Ei = {:.4g} MPa)",
-                    o.until_ratio, damage_end, T, f, std::pow(10.0, material.master_curve.delta),
-                    std::pow(10.0, -cond.span), cond.intact_modulus_MPa));
-  }
-  const double n_end = m::cycles_to_stiffness_ratio(material.master_curve, fatigue, beam, ratio);
-  if (!(std::isfinite(n_end) && n_end > 0.0)) {
-    // Overflow (a vanishing strain) or underflow (an absurd one) of the fatigue law.
-    throw irme::InputError(
-        "--strain", fmt::format("the fatigue law gives {} cycles to stiffness ratio {} at {} microstrain, {} C and "
-                                "{} Hz: the strain (or shift factor) is outside any usable range",
-                                n_end, o.until_ratio, o.strain, T, f));
-  }
 
   // Grid: 10^(k/points_per_decade) cycles, k = 0, 1, ..., below n_end, then n_end itself.
   std::vector<double> cycles;

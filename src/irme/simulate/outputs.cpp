@@ -97,7 +97,10 @@ std::string deflections_csv(const std::vector<DeflectionRow>& rows) {
 }
 
 std::vector<DeflectionRow> read_deflections_csv(const std::filesystem::path& path, std::vector<std::string>* locations) {
-  const auto t = io::read_csv(path);
+  return read_deflections(io::read_csv(path), locations);
+}
+
+std::vector<DeflectionRow> read_deflections(const io::CsvTable& t, std::vector<std::string>* locations) {
   const auto cr = t.require_column("repetitions"), cl = t.require_column("load_kN"), cs = t.require_column("station"),
              cd = t.require_column("depth_m"), cv = t.require_column("deflection_m");
   std::vector<DeflectionRow> rows;
@@ -118,7 +121,7 @@ std::vector<DeflectionRow> read_deflections_csv(const std::filesystem::path& pat
                                                kMinMeasuredDeflection_m, kMaxMeasuredDeflection_m, t.cell(r, cv)));
     rows.push_back(std::move(d));
   }
-  if (rows.empty()) throw InputError(path.string(), "no deflection rows");
+  if (rows.empty()) throw InputError(t.source, "no deflection rows");
   return rows;
 }
 

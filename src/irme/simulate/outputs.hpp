@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "irme/io/csv.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include "irme/io/atomic_file.hpp"
@@ -34,6 +36,8 @@ inline constexpr double kMaxMeasuredDeflection_m = 1.0;
 // `locations`, if given, receives "file:line" of each row, for error messages.
 std::vector<DeflectionRow> read_deflections_csv(const std::filesystem::path& path,
                                                 std::vector<std::string>* locations = nullptr);
+// The same rules on a table already read (io::parse_csv of text from elsewhere, e.g. Python's).
+std::vector<DeflectionRow> read_deflections(const io::CsvTable& table, std::vector<std::string>* locations = nullptr);
 
 // When each interface first has k below the "slipped" threshold: (hour, repetitions, ESAL), or
 // nothing if it never does.
