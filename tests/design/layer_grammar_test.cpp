@@ -145,6 +145,11 @@ TEST(LayerGrammar, ABadValueGivesTheSamePointerAndMessageInAllThreeFileKinds) {
       {0, "thickness", nullptr, {"/layers/0/thickness", "missing required field"}},
       {0, "thickness", "6 furlongs", {"/layers/0/thickness", "unknown unit 'furlongs' in \"6 furlongs\""}},
       {0, "thickness", "20 kN", {"/layers/0/thickness", "unit 'kN' in \"20 kN\" is not a unit of m"}},
+      // A finite layer is 1 mm .. 100 m thick (1e308 m made a design run allocate without bound,
+      // 0.001 mm leaked the response engine's /points/N pointer).
+      {0, "thickness", 1e308, {"/layers/0/thickness", "must be between 1 mm and 100 m (a pavement layer), got 1e+308 m"}},
+      {1, "thickness", "100.1 m", {"/layers/1/thickness", "must be between 1 mm and 100 m (a pavement layer), got 100.1 m"}},
+      {2, "thickness", "0.001 mm", {"/layers/2/thickness", "must be between 1 mm and 100 m (a pavement layer), got 1e-06 m"}},
       {4, "thickness", "1 m",
        {"/layers/4/thickness",
         "the last layer is the half-space and has no thickness (got \"1 m\"); remove it, or add a layer below it"}},
@@ -181,7 +186,7 @@ TEST(LayerGrammar, ABadValueGivesTheSamePointerAndMessageInAllThreeFileKinds) {
 // `irme temperatures` reads only the thermal view of the same layers (climate::read_thermal_layers:
 // name, type, thickness, thermal); a bad thickness there gets the message of the other three.
 TEST(LayerGrammar, TheThermalViewOfADesignProjectReportsABadThicknessAsTheDesignReaderDoes) {
-  for (const json& bad : {json(-0.084), json("-84 mm"), json(0), json("6 furlongs")}) {
+  for (const json& bad : {json(-0.084), json("-84 mm"), json(0), json("6 furlongs"), json(1e308), json("0.5 mm")}) {
     json d = design_doc();
     d["layers"][1]["thickness"] = bad;
     const Error thermal = error_of([&] { irme::climate::read_thermal_layers(d["layers"], "/layers"); });

@@ -49,8 +49,18 @@ TEST(Variability, BadValuesNameTheField) {
   EXPECT_NE(error_of(json::parse(R"({"realisations": -1})")).find("/variability/realisations"), std::string::npos);
   EXPECT_NE(error_of(json::parse(R"({"realisations": 2.5})")).find("/variability/realisations"), std::string::npos);
   EXPECT_NE(error_of(json::parse(R"({"seed": -4})")).find("/variability/seed"), std::string::npos);
-  EXPECT_NE(error_of(json::parse(R"({"layers": {"AC": {"thickness_cov": -0.1}}})")).find("/variability/layers/AC/thickness_cov: must be >= 0"),
+  EXPECT_NE(error_of(json::parse(R"({"layers": {"AC": {"thickness_cov": -0.1}}})")).find("/variability/layers/AC/thickness_cov: must be between 0 and 1"),
             std::string::npos);
+  // Spreads beyond a CoV of 1 or an Sdf of 10 (1e300 made an infinite thickness, whose sublayers a
+  // design run counted without end).
+  EXPECT_NE(error_of(json::parse(R"({"layers": {"AC": {"thickness_cov": 1e300}}})"))
+                .find("/variability/layers/AC/thickness_cov: must be between 0 and 1 (a coefficient of variation, 0.08 = 8 %), got 1e+300"),
+            std::string::npos);
+  EXPECT_NE(error_of(json::parse(R"({"layers": {"AC": {"modulus_sdf": 11}}})")).find("/variability/layers/AC/modulus_sdf: must be between 1 and 10"),
+            std::string::npos);
+  EXPECT_NE(error_of(json::parse(R"({"shift_factor_sdf": 1e9})")).find("/variability/shift_factor_sdf: must be between 1 and 10"),
+            std::string::npos);
+  EXPECT_EQ(error_of(json::parse(R"({"shift_factor_sdf": 10, "layers": {"AC": {"thickness_cov": 1, "modulus_sdf": 10}}})")), "");
   EXPECT_NE(error_of(json::parse(R"({"layers": {"AC": {"modulus_sdf": 0.9}}})")).find("/variability/layers/AC/modulus_sdf"),
             std::string::npos);
   EXPECT_NE(error_of(json::parse(R"({"layers": {"ACC": {"modulus_sdf": 1.1}}})")).find("no layer named \"ACC\""), std::string::npos);
@@ -59,13 +69,14 @@ TEST(Variability, BadValuesNameTheField) {
   EXPECT_NE(error_of(json::parse(R"({"shift_factor_sdf": "big"})")).find("/variability/shift_factor_sdf"), std::string::npos);
 }
 
-// Thickness: N(μ, (CoV·μ)²) truncated to > 0. With CoV = 0.5 the truncation at α = −2 is visible:
+// Thickness: N(μ, (CoV·μ)²) truncated to a layer's range [1 mm, 100 m] (the upper end is 1000 σ
+// away here). With CoV = 0.5 the truncation at α = (1 mm − μ)/σ ≈ −2 is visible:
 // mean = μ + σ·φ(α)/(1 − Φ(α)), var = σ²[1 + αφ(α)/(1 − Φ(α)) − (φ(α)/(1 − Φ(α)))²].
 TEST(Variability, ThicknessIsATruncatedNormal) {
   for (double cov : {0.1, 0.5, 1.0}) {
     rl::Variability v;
     v.layers = {{cov, 1.0}, {0.0, 1.0}, {0.0, 1.0}};
-    const double mu = 0.1, sd = cov * mu, a = -1.0 / cov;
+    const double mu = 0.1, sd = cov * mu, a = (1e-3 - mu) / sd;
     const double phi = std::exp(-0.5 * a * a) / std::sqrt(2 * std::numbers::pi), Z = 1.0 - rl::normal_cdf(a);
     const double mean = mu + sd * phi / Z, var = sd * sd * (1 + a * phi / Z - (phi / Z) * (phi / Z));
     const int n = 40000;
@@ -79,7 +90,7 @@ TEST(Variability, ThicknessIsATruncatedNormal) {
       ASSERT_EQ(smp.modulus_factor[0], 1.0);
     }
     const double m = s / n, vr = s2 / n - m * m;
-    EXPECT_GT(lo, 0.0);
+    EXPECT_GE(lo, 1e-3);
     EXPECT_NEAR(m, mean, 5 * std::sqrt(var / n)) << cov;
     EXPECT_NEAR(vr, var, 5 * var * std::sqrt(2.0 / n) * (cov >= 1.0 ? 1.5 : 1.0)) << cov;
   }

@@ -148,7 +148,7 @@ std::vector<ThermalLayer> read_thermal_layers(const json& layers, const std::str
     if (!last || v.contains("thickness")) {
       const double h = io::quantity(v, "thickness", Dimension::length_m, w);  // throws if missing
       // The message of the layer reader of respond, HVS and design files (materials::read_layer_common).
-      layer.thickness_m = io::positive(h, child_pointer(w, "thickness"));
+      layer.thickness_m = io::layer_thickness(h, child_pointer(w, "thickness"));
     } else
       layer.thickness_m = std::numeric_limits<double>::infinity();
     out.push_back(std::move(layer));

@@ -25,5 +25,10 @@ inline constexpr ValueRange kTemperatureRange_C{-100.0, 300.0, "between -100 C a
 // Temperature in a pavement in service (°C), wherever one is given (surface and depth tables,
 // HVS constants and daily cycles): beyond it a value is a unit or column mistake.
 inline constexpr ValueRange kPavementTemperatureRange_C{-100.0, 100.0, "between -100 C and 100 C"};
+// Thickness of a finite pavement layer (m), in every file kind (io::layer_thickness): from a 1 mm
+// surface treatment to 100 m, far beyond any real layer. Above, a value is a unit mistake (a
+// thickness of 1e8 m made `irme design` allocate sublayers and depths without bound); below 1 mm
+// the response at the layer's bottom metres from a tyre is too costly to evaluate.
+inline constexpr ValueRange kLayerThicknessRange_m{1e-3, 100.0, "between 1 mm and 100 m"};
 
 }  // namespace irme

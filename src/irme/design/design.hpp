@@ -60,6 +60,12 @@ int day_of_year(const Date& d);  // 1..365; 29 February counts as 28 February (3
 // ---------------------------------------------------------------------------------------------
 // Project.
 
+// The asphalt layers of a design together (m): the thickest asphalt pavements (airfields,
+// perpetual pavements) are about 0.6 m. The run's work grows with it beyond proportion (rutting
+// sublayers every 50 mm, climate temperatures every 5 mm through the asphalt: 5 m took 20 s,
+// 10 m 160 s, 50 m more than 10 minutes and 2 GB), so the reader refuses more.
+inline constexpr double kMaxAsphaltThickness_m = 2.0;
+
 struct DesignLayer {
   simulate::LayerSpec spec;       // shared with HVS projects (thickness_m, poisson, asphalt, unbound, interface)
   double modulus_factor = 1.0;    // asphalt: multiplies the master-curve modulus (intact and damaged)

@@ -244,6 +244,7 @@ DesignProject parse_design_project(const json& doc, const std::filesystem::path&
   if (it == doc.end()) throw InputError("/layers", "missing required field");
   if (!it->is_array() || it->size() < 2) throw InputError("/layers", "expected an array of at least two layers, got " + it->dump().substr(0, 80));
   bool below_unbound = false;
+  double asphalt_m = 0.0;
   for (std::size_t i = 0; i < it->size(); ++i) {
     const std::string w = child_pointer("/layers", i);
     p.layers.push_back(parse_design_layer((*it)[i], w, i + 1 == it->size(), directory, p.input_files));
@@ -251,6 +252,14 @@ DesignProject parse_design_project(const json& doc, const std::filesystem::path&
     if (L.kind == simulate::LayerKind::asphalt && below_unbound)
       throw InputError(child_pointer(w, "type"), "asphalt layers must be above every unbound layer");
     if (L.kind != simulate::LayerKind::asphalt) below_unbound = true;
+    if (L.kind == simulate::LayerKind::asphalt) {
+      asphalt_m += L.thickness_m;
+      if (asphalt_m > kMaxAsphaltThickness_m)
+        throw InputError(child_pointer(w, "thickness"),
+                         fmt::format("the asphalt layers down to this one are {} m thick; a design's asphalt may be at "
+                                     "most {} m thick in all (its rutting sublayers and climate depths are sized by it)",
+                                     io::format_number(asphalt_m), io::format_number(kMaxAsphaltThickness_m)));
+    }
     for (std::size_t j = 0; j < i; ++j)
       if (simulate::column_label(p.layers[j].spec.name) == simulate::column_label(L.name))
         throw InputError(child_pointer(w, "name"), "layer names \"" + p.layers[j].spec.name + "\" and \"" + L.name +

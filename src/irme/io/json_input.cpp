@@ -5,7 +5,10 @@
 #include <set>
 #include <vector>
 
+#include <fmt/core.h>
+
 #include "irme/core/error.hpp"
+#include "irme/core/ranges.hpp"
 #include "irme/core/utf8.hpp"
 #include "irme/io/csv.hpp"
 #include "irme/io/text_file.hpp"
@@ -230,6 +233,14 @@ std::string string_field(const json& object, std::string_view key, const std::st
 
 double positive(double value, const std::string& where) {
   if (!(value > 0.0) || !std::isfinite(value)) throw InputError(where, "must be > 0, got " + format_number(value));
+  return value;
+}
+
+double layer_thickness(double value, const std::string& where) {
+  positive(value, where);
+  if (!kLayerThicknessRange_m.contains(value))
+    throw InputError(where, std::string("must be ") + kLayerThicknessRange_m.text + " (a pavement layer), got " +
+                                format_number(value) + " m");
   return value;
 }
 

@@ -75,4 +75,10 @@ std::string string_field(const json& object, std::string_view key, const std::st
 // (10 significant digits): the check of a positive value in the project files and layers.
 double positive(double value, const std::string& where);
 
+// `value` itself if it is a finite layer's thickness (m): > 0 (positive()'s message), then within
+// kLayerThicknessRange_m (core/ranges.hpp): InputError(where, "must be between 1 mm and 100 m (a
+// pavement layer), got 1e+08 m"). The one thickness rule of every layer reader (respond, HVS and
+// design layers through materials::read_layer_common, and the thermal view of `irme temperatures`).
+double layer_thickness(double value, const std::string& where);
+
 }  // namespace irme::io

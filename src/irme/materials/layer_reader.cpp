@@ -44,7 +44,7 @@ LayerCommon read_layer_common(const json& v, const std::string& where, bool last
                        "the last layer is the half-space and has no interface below it");
     layer.thickness_m = std::numeric_limits<double>::infinity();
   } else {
-    layer.thickness_m = io::positive(io::quantity(v, "thickness", Dimension::length_m, where), tw);
+    layer.thickness_m = io::layer_thickness(io::quantity(v, "thickness", Dimension::length_m, where), tw);
   }
   const auto nu = rules.default_poisson ? io::optional_number(v, "poisson", where).value_or(*rules.default_poisson)
                                         : io::number(v, "poisson", where);

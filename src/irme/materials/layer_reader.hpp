@@ -3,8 +3,9 @@
 // (docs/project-file.md) and design projects (docs/design-project.md).
 //
 //   {"name": "HMA top lift",          a label: required in HVS and design files, optional in respond
-//    "thickness": "63 mm",            length > 0 and finite, m or a unit string; required except on
-//                                     the last layer (the half-space), where it is refused
+//    "thickness": "63 mm",            length, m or a unit string, > 0 and between 1 mm and 100 m
+//                                     (io::layer_thickness); required except on the last layer
+//                                     (the half-space), where it is refused
 //    "poisson": 0.35,                 plain number in (0, 0.5]; default 0.35 in HVS and design
 //                                     files, required in respond files
 //    "interface_below": "bonded"}     materials::read_interface (default bonded); refused on the
@@ -16,6 +17,7 @@
 // are irme::InputError naming the member's JSON pointer ("/layers/1/thickness") and the value, the
 // same text in every file kind:
 //   /layers/1/thickness: must be > 0, got -0.084
+//   /layers/0/thickness: must be between 1 mm and 100 m (a pavement layer), got 1e+308 m
 //   /layers/1/poisson: Poisson's ratio must be in (0, 0.5], got 0.55
 //   /layers/4/thickness: the last layer is the half-space and has no thickness (got 0.2); remove it, or add a layer below it
 //   /layers/4/interface_below: the last layer is the half-space and has no interface below it
@@ -34,7 +36,7 @@ namespace irme::materials {
 // The shared part of a layer, in SI.
 struct LayerCommon {
   std::string name;               // "" when not given (respond files only)
-  double thickness_m = 0.0;       // > 0 and finite; +inf for the last layer (half-space)
+  double thickness_m = 0.0;       // 1 mm .. 100 m; +inf for the last layer (half-space)
   double poisson = 0.35;          // (0, 0.5]
   InterfaceSpec interface_below;  // bonded unless given; bonded for the last layer
 };

@@ -7,6 +7,7 @@
 #include <fmt/core.h>
 
 #include "irme/core/error.hpp"
+#include "irme/core/ranges.hpp"
 #include "irme/io/json_input.hpp"
 #include "irme/reliability/random.hpp"
 
@@ -18,15 +19,19 @@ namespace {
 
 double cov_value(const nlohmann::json& obj, const char* key, const std::string& where) {
   const double v = io::number(obj, key, where);
-  if (!(v >= 0.0)) throw InputError(child_pointer(where, key), fmt::format("must be >= 0 (a coefficient of variation, 0.08 = 8 %), got {}", v));
+  if (!(v >= 0.0 && v <= kMaxThicknessCov))
+    throw InputError(child_pointer(where, key),
+                     fmt::format("must be between 0 and {} (a coefficient of variation, 0.08 = 8 %), got {}", kMaxThicknessCov, v));
   return v;
 }
 
 double sdf_value(const nlohmann::json& obj, const char* key, const std::string& where) {
   const double v = io::number(obj, key, where);
-  if (!(v >= 1.0)) {
+  if (!(v >= 1.0 && v <= kMaxSdf)) {
     throw InputError(child_pointer(where, key),
-                     fmt::format("must be >= 1 (a standard deviation factor: log10 sd = log10 Sdf; 1 = no variation), got {}", v));
+                     fmt::format("must be between 1 and {} (a standard deviation factor: log10 sd = log10 Sdf; 1 = no "
+                                 "variation), got {}",
+                                 kMaxSdf, v));
   }
   return v;
 }
@@ -94,9 +99,10 @@ Sample sample_realisation(const Variability& v, const std::vector<double>& mean_
       Xoshiro256 g = stream_for(seed, index, 2 * j);
       const double mu = mean_thickness_m[j], sd = L.thickness_cov * mu;
       double h = 0.0;
-      // Truncated to > 0 by redrawing; P(accept) >= 1/2 because the mean is positive.
-      for (int tries = 0; tries < 10000 && !(h > 0.0); ++tries) h = mu + sd * g.standard_normal();
-      if (!(h > 0.0)) h = mu;  // unreachable in practice (probability < 2^-10000)
+      // Truncated to the range of a layer's thickness (1 mm .. 100 m, core/ranges.hpp) by
+      // redrawing: P(accept) >= 0.34 for a mean in that range and CoV <= 1.
+      for (int tries = 0; tries < 10000 && !kLayerThicknessRange_m.contains(h); ++tries) h = mu + sd * g.standard_normal();
+      if (!kLayerThicknessRange_m.contains(h)) h = mu;  // unreachable in practice (probability < 0.66^10000)
       s.thickness_m[j] = h;
     }
     if (L.modulus_sdf > 1.0) {

@@ -12,7 +12,8 @@
 //     "shift_factor_sdf": 1.2        // between-project variability of φ; default 1 (none)
 //   }
 // Sampling, independent between layers and parameters:
-//   * thickness: normal with mean h and sd CoV·h, truncated to > 0 (redrawn while <= 0);
+//   * thickness: normal with mean h and sd CoV·h, truncated to a layer's range 1 mm .. 100 m
+//     (core/ranges.hpp; redrawn while outside);
 //   * modulus: a factor 10^(log10(Sdf)·z), z ~ N(0, 1): lognormal with median 1 (the project's
 //     value is the median), log10 sd = log10 Sdf; for asphalt it multiplies the master-curve
 //     modulus (intact and damaged), for unbound layers E0;
@@ -30,6 +31,11 @@
 namespace irme::reliability {
 
 inline constexpr int kDefaultRealisations = 60;
+// Upper bounds of the block's spreads: a thickness CoV above 100 % is no longer a normal spread
+// about the thickness, and an Sdf of 10 is already an order of magnitude per standard deviation
+// (realistic values: CoV 0.03-0.3, Sdf 1.1-2).
+inline constexpr double kMaxThicknessCov = 1.0;
+inline constexpr double kMaxSdf = 10.0;
 inline constexpr std::uint64_t kShiftFactorParameter = 1000000;
 
 struct LayerVariability {
@@ -46,8 +52,8 @@ struct Variability {
 
 // Reads the block at `pointer` ("/variability"). `layer_names` are the project's layers (the
 // last is the half-space: a thickness_cov for it is an error). Throws InputError naming the
-// pointer and the value: unknown key or layer name, CoV < 0 or not finite, Sdf < 1, N < 0 or not
-// a whole number, a seed that is not an unsigned 64-bit whole number.
+// pointer and the value: unknown key or layer name, CoV outside [0, 1], Sdf outside [1, 10], N
+// outside 0 .. 10^7 or not a whole number, a seed that is not an unsigned 64-bit whole number.
 Variability read_variability(const nlohmann::json& block, const std::string& pointer,
                              const std::vector<std::string>& layer_names);
 

@@ -1,0 +1,77 @@
+// `irme design` refuses bad input up front, as a user runs it: exit 2, the field and the value
+// named, nothing written (the QA sweep's defects on input magnitudes, names and options).
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "support/cli_fixture.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using irme::test::slurp;
+
+const fs::path kExample = fs::path(IRME_SOURCE_DIR) / "examples/design-sacramento";
+
+// The Sacramento example (climate from its TMY3 file, its traffic file) with absolute paths and a
+// one-year life, so that it runs in a fraction of a second from the test's directory.
+json sacramento() {
+  json p = json::parse(slurp(kExample / "project.json"));
+  for (auto& L : p["layers"])
+    if (L.contains("material")) L["material"] = (kExample / L["material"].get<std::string>()).lexically_normal().string();
+  p["climate"]["weather"] = (kExample / p["climate"]["weather"].get<std::string>()).lexically_normal().string();
+  p["traffic"] = (kExample / p["traffic"].get<std::string>()).string();
+  p["time"]["design_life_years"] = 1;
+  return p;
+}
+
+class DesignInputCli : public irme::test::CliTest {
+ protected:
+  // Runs `irme design p.json -o out` on `p` and expects exit 2 with nothing written; returns stderr.
+  std::string refused(const json& p, const std::string& options = "") {
+    write("p.json", p.dump());
+    const auto r = run("design '" + path("p.json") + "' -o '" + path("out") + "' " + options);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_FALSE(fs::exists(path("out"))) << "nothing may be written: " << r.err;
+    return r.err;
+  }
+};
+
+// A thickness of 1e308 m (or 1e8 m) made the run allocate sublayers without bound (1 GB after
+// 5 s, still growing); with a climate the error named /climate/deep_depth instead.
+TEST_F(DesignInputCli, AHugeLayerThicknessIsRefusedNamingTheThickness) {
+  for (const json& t : {json(1e308), json(1e8), json("1 km")}) {
+    json p = sacramento();
+    p["layers"][0]["thickness"] = t;
+    const auto err = refused(p);
+    EXPECT_NE(err.find("error: /layers/0/thickness: must be between 1 mm and 100 m (a pavement layer), got "), std::string::npos)
+        << t.dump() << ": " << err;
+    EXPECT_EQ(err.find("deep_depth"), std::string::npos) << err;
+  }
+  json p = sacramento();
+  p.erase("climate");
+  p["temperature"] = 20;
+  p["layers"][2]["thickness"] = "1e9 m";
+  EXPECT_NE(refused(p).find("/layers/2/thickness: must be between 1 mm and 100 m"), std::string::npos);
+}
+
+// The asphalt layers together at most 2 m: 50 m of asphalt under a climate ran for more than
+// 10 minutes and took 2 GB (its temperatures every 5 mm through the asphalt).
+TEST_F(DesignInputCli, AnAsphaltPackageThickerThanTwoMetresIsRefused) {
+  json p = sacramento();
+  p["layers"][0]["thickness"] = "1.5 m";
+  p["layers"][1]["thickness"] = "0.6 m";
+  p["climate"]["deep_depth"] = "10 m";
+  EXPECT_NE(refused(p).find("error: /layers/1/thickness: the asphalt layers down to this one are 2.1 m thick; a design's "
+                            "asphalt may be at most 2 m thick in all"),
+            std::string::npos);
+  // 2 m is allowed (and runs).
+  p["layers"][1]["thickness"] = "0.5 m";
+  write("p.json", p.dump());
+  const auto r = run("design '" + path("p.json") + "' -o '" + path("ok") + "' -q");
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
+}  // namespace
