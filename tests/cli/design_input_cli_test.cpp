@@ -74,4 +74,25 @@ TEST_F(DesignInputCli, AnAsphaltPackageThickerThanTwoMetresIsRefused) {
   EXPECT_EQ(r.code, 0) << r.err;
 }
 
+// Control characters in a layer or group name went into the CSV headers (a NUL; a newline split
+// the header line): refused when read, the value shown escaped.
+TEST_F(DesignInputCli, ControlCharactersInNamesAreRefused) {
+  json p = sacramento();
+  p["layers"][0]["name"] = std::string("HMA \0 top lift", 14);
+  EXPECT_NE(refused(p).find("error: /layers/0/name: must not contain control characters (U+0000-U+001F, U+007F), got "
+                            "\"HMA \\u0000 top lift\""),
+            std::string::npos);
+  p = sacramento();
+  p["layers"][2]["name"] = "A\nB";
+  EXPECT_NE(refused(p).find("error: /layers/2/name: must not contain control characters"), std::string::npos);
+  p = sacramento();
+  json traffic = json::parse(slurp(kExample / "traffic.json"));
+  traffic["groups"][0]["name"] = "steer\ring";
+  write("traffic.json", traffic.dump());
+  p["traffic"] = path("traffic.json");
+  EXPECT_NE(refused(p).find("traffic.json:/groups/0/name: must not contain control characters (U+0000-U+001F, U+007F), "
+                            "got \"steer\\ring\""),
+            std::string::npos);
+}
+
 }  // namespace

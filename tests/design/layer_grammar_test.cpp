@@ -163,6 +163,11 @@ TEST(LayerGrammar, ABadValueGivesTheSamePointerAndMessageInAllThreeFileKinds) {
        {"/layers/0/interface_below/shear_spring", "the spring stiffness must be >= 0 (Pa/m), got -1"}},
       {0, "name", "", {"/layers/0/name", "must not be empty"}},
       {0, "name", 3, {"/layers/0/name", "expected a string, got 3"}},
+      // Names label CSV columns: a NUL or a newline went into distress.csv's header.
+      {0, "name", std::string("HMA \0 top", 9),
+       {"/layers/0/name", "must not contain control characters (U+0000-U+001F, U+007F), got \"HMA \\u0000 top\""}},
+      {3, "name", "AS\nB", {"/layers/3/name", "must not contain control characters (U+0000-U+001F, U+007F), got \"AS\\nB\""}},
+      {4, "name", "SG\x7f", {"/layers/4/name", "must not contain control characters (U+0000-U+001F, U+007F), got \"SG\\u007F\""}},
   };
   for (const auto& c : cases) {
     json docs[] = {respond_doc(), hvs_doc(), design_doc()};
@@ -193,6 +198,12 @@ TEST(LayerGrammar, TheThermalViewOfADesignProjectReportsABadThicknessAsTheDesign
     EXPECT_EQ(thermal, error_of([&] { irme::design::parse_design_project(d, kDesign.parent_path()); })) << bad.dump();
     EXPECT_EQ(thermal.first, "/layers/1/thickness") << bad.dump();
   }
+  json d = design_doc();
+  d["layers"][2]["name"] = "A\nB";
+  const Error thermal = error_of([&] { irme::climate::read_thermal_layers(d["layers"], "/layers"); });
+  EXPECT_EQ(thermal, error_of([&] { irme::design::parse_design_project(d, kDesign.parent_path()); }));
+  EXPECT_EQ(thermal.first, "/layers/2/name");
+
 }
 
 // Where the file kinds differ by design: a name is required in projects (it labels outputs) and

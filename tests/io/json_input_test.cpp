@@ -27,6 +27,18 @@ TEST(JsonInput, QuantitiesAcceptNumbersAndUnitStrings) {
             "/layers/0/t: unit 'mm' in \"63 mm\" is not a unit of Pa");
 }
 
+// A label that names CSV columns may not hold a control character (a NUL or a newline went into
+// distress.csv's header); the message shows the value escaped, on one line.
+TEST(JsonInput, LabelsRefuseControlCharactersShowingTheValueEscaped) {
+  EXPECT_EQ(check_label("HMA top lift", "/layers/0/name"), "HMA top lift");
+  EXPECT_EQ(check_label("Fahrbahn \u00fc \"quoted\"", "/x"), "Fahrbahn \u00fc \"quoted\"");  // non-ASCII and quotes are fine
+  EXPECT_EQ(message_of([&] { check_label(std::string("HMA \0 top", 9), "/layers/0/name"); }),
+            "/layers/0/name: must not contain control characters (U+0000-U+001F, U+007F), got \"HMA \\u0000 top\"");
+  EXPECT_EQ(message_of([&] { check_label("a\nb\tc\rd\x1f" "e\x7f", "/n"); }),
+            "/n: must not contain control characters (U+0000-U+001F, U+007F), got \"a\\nb\\tc\\rd\\u001Fe\\u007F\"");
+  EXPECT_EQ(escaped("say \"hi\" \\ bye"), "\"say \\\"hi\\\" \\\\ bye\"");
+}
+
 TEST(JsonInput, UnknownKeysAreErrorsNamingThePointer) {
   auto j = json::parse(R"({"modulus": 1, "poison": 0.3})");
   EXPECT_EQ(message_of([&] { check_keys(j, {"modulus", "poisson"}, "/layers/3"); }),

@@ -113,6 +113,12 @@ TEST(Project, ErrorsNameTheField) {
     d["measurements"]["depths"][0] = "3.5 m";
     EXPECT_EQ(error_of(d), "/measurements/depths/0: must be above the anchor depth 3 m");
   }
+  {
+    // A station label is written into deflections.csv and the plots: no control characters.
+    auto d = example();
+    d["measurements"]["stations"][1] = "1\n2";
+    EXPECT_EQ(error_of(d), "/measurements/stations/1: must not contain control characters (U+0000-U+001F, U+007F), got \"1\\n2\"");
+  }
 }
 
 TEST(Project, TemperatureFileMustCoverTheTest) {

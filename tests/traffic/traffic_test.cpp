@@ -283,6 +283,13 @@ TEST(ReadTraffic, RefusesBadInputNamingTheField) {
       with([](json& j) { j["wander"] = json::parse(R"({"positions": 2.5})"); }).rfind("/traffic/wander/positions: ", 0),
       0u);
   EXPECT_EQ(with([](json& j) { j["groups"] = json::array(); }).rfind("/traffic/groups: ", 0), 0u);
+  // A group's name labels periods.csv's columns: no control characters (a newline split the
+  // header line), not empty.
+  EXPECT_EQ(with([](json& j) { j["groups"][1]["name"] = "tan\ndem"; }),
+            "/traffic/groups/1/name: must not contain control characters (U+0000-U+001F, U+007F), got \"tan\\ndem\"");
+  EXPECT_EQ(with([](json& j) { j["groups"][0]["name"] = std::string("st\0eer", 6); }),
+            "/traffic/groups/0/name: must not contain control characters (U+0000-U+001F, U+007F), got \"st\\u0000eer\"");
+  EXPECT_EQ(with([](json& j) { j["groups"][0]["name"] = ""; }).rfind("/traffic/groups/0/name: must not be empty", 0), 0u);
 }
 
 // Issue 11 (fuzzing): values that are each finite but whose totals overflow (found with

@@ -125,7 +125,8 @@ std::vector<ThermalLayer> read_thermal_layers(const json& layers, const std::str
          "S_ref", "S_ref_Nmm", "load_exponent", "P_ref", "min_factor", "modulus_factor", "rutting", "seasonal"},
         w);
     ThermalLayer layer;
-    layer.name = v.contains("name") ? io::string_field(v, "name", w) : fmt::format("layer {}", i + 1);
+    layer.name = v.contains("name") ? io::check_label(io::string_field(v, "name", w), child_pointer(w, "name"))
+                                    : fmt::format("layer {}", i + 1);
     std::optional<ThermalProperties> defaults;
     if (v.contains("type")) {
       const std::string type = io::string_field(v, "type", w);

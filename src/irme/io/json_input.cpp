@@ -244,4 +244,37 @@ double layer_thickness(double value, const std::string& where) {
   return value;
 }
 
+namespace {
+bool is_control(unsigned char c) { return c < 0x20 || c == 0x7F; }
+}  // namespace
+
+std::string escaped(std::string_view text) {
+  std::string out = "\"";
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (is_control(c)) {
+      out += fmt::format("\\u{:04X}", unsigned(c));
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+
+const std::string& check_label(const std::string& text, const std::string& where) {
+  for (const char ch : text)
+    if (is_control(static_cast<unsigned char>(ch)))
+      throw InputError(where, "must not contain control characters (U+0000-U+001F, U+007F), got " + escaped(text));
+  return text;
+}
+
 }  // namespace irme::io

@@ -81,4 +81,14 @@ double positive(double value, const std::string& where);
 // design layers through materials::read_layer_common, and the thermal view of `irme temperatures`).
 double layer_thickness(double value, const std::string& where);
 
+// A label that names output columns (a layer or axle-group name): `text` itself if it contains no
+// control character (U+0000-U+001F, U+007F: a NUL or a newline would end up in a CSV header);
+// otherwise InputError(where, "must not contain control characters (U+0000-U+001F, U+007F), got
+// \"HMA \u0000 top\"") with the value escaped (escaped()). Emptiness is the caller's rule.
+const std::string& check_label(const std::string& text, const std::string& where);
+
+// `text` in double quotes with its control characters written as JSON escapes (\n, \t, \u0000,
+// \u007F) and `"` and `\` escaped: a value shown in a message stays on one line.
+std::string escaped(std::string_view text);
+
 }  // namespace irme::io

@@ -31,6 +31,7 @@ LayerCommon read_layer_common(const json& v, const std::string& where, bool last
     if (!n->is_string()) throw InputError(w, "expected a string, got " + n->dump());
     layer.name = n->get<std::string>();
     if (layer.name.empty()) throw InputError(w, "must not be empty");
+    io::check_label(layer.name, w);  // it labels CSV columns
   } else if (rules.name_required) {
     throw InputError(child_pointer(where, "name"), "missing required field");
   }

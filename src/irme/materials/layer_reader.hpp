@@ -2,7 +2,8 @@
 // kind shares: `irme respond` files (docs/respond-format.md), HVS projects
 // (docs/project-file.md) and design projects (docs/design-project.md).
 //
-//   {"name": "HMA top lift",          a label: required in HVS and design files, optional in respond
+//   {"name": "HMA top lift",          a label (non-empty, no control characters: io::check_label):
+//                                     required in HVS and design files, optional in respond
 //    "thickness": "63 mm",            length, m or a unit string, > 0 and between 1 mm and 100 m
 //                                     (io::layer_thickness); required except on the last layer
 //                                     (the half-space), where it is refused
@@ -22,6 +23,7 @@
 //   /layers/4/thickness: the last layer is the half-space and has no thickness (got 0.2); remove it, or add a layer below it
 //   /layers/4/interface_below: the last layer is the half-space and has no interface below it
 //   /layers/1/name: must not be empty
+//   /layers/0/name: must not contain control characters (U+0000-U+001F, U+007F), got "HMA\ntop"
 #pragma once
 
 #include <optional>

@@ -328,7 +328,7 @@ Measurements parse_measurements(const json& v, const std::string& where) {
     m.stations.clear();
     for (std::size_t i = 0; i < s->size(); ++i) {
       const auto& x = (*s)[i];
-      if (x.is_string()) m.stations.push_back(x.get<std::string>());
+      if (x.is_string()) m.stations.push_back(io::check_label(x.get<std::string>(), child_pointer(sw, i)));
       else if (x.is_number_integer()) m.stations.push_back(std::to_string(x.get<long long>()));
       else throw InputError(child_pointer(sw, i), "expected a string label, got " + x.dump());
       for (std::size_t j = 0; j < i; ++j)

@@ -328,7 +328,14 @@ AxleGroup read_group(const json& g, const std::string& where) {
   io::check_keys(g, {"name", "type", "per_truck", "brackets", "hourly_distribution"}, where);
   AxleGroup grp;
   grp.type = parse_group_type(g, where);
-  grp.name = g.contains("name") ? io::string_field(g, "name", where) : group_type_name(grp.type);
+  if (g.contains("name")) {
+    const std::string nw = io::child_pointer(where, "name");
+    grp.name = io::string_field(g, "name", where);
+    if (grp.name.empty()) throw InputError(nw, "must not be empty (leave \"name\" out for the type's name)");
+    io::check_label(grp.name, nw);  // it labels periods.csv's columns
+  } else {
+    grp.name = group_type_name(grp.type);
+  }
   grp.per_truck = io::number(g, "per_truck", where);
   if (!(grp.per_truck >= 0.0)) {
     throw InputError(io::child_pointer(where, "per_truck"), "must not be negative, got " + num(grp.per_truck));
