@@ -95,4 +95,14 @@ TEST_F(DesignInputCli, ControlCharactersInNamesAreRefused) {
             std::string::npos);
 }
 
+// Two traffic groups named "steering" gave periods.csv every strain_<layer>_steering column twice.
+TEST_F(DesignInputCli, DuplicateTrafficGroupNamesAreRefusedNamingBoth) {
+  json traffic = json::parse(slurp(kExample / "traffic.json"));
+  traffic["groups"][1]["name"] = traffic["groups"][0]["name"];
+  json p = sacramento();
+  p["traffic"] = traffic;
+  EXPECT_NE(refused(p).find("error: /traffic/groups/1/name: group name \"steering\" is also the name of /traffic/groups/0"),
+            std::string::npos);
+}
+
 }  // namespace

@@ -290,6 +290,29 @@ TEST(ReadTraffic, RefusesBadInputNamingTheField) {
   EXPECT_EQ(with([](json& j) { j["groups"][0]["name"] = std::string("st\0eer", 6); }),
             "/traffic/groups/0/name: must not contain control characters (U+0000-U+001F, U+007F), got \"st\\u0000eer\"");
   EXPECT_EQ(with([](json& j) { j["groups"][0]["name"] = ""; }).rfind("/traffic/groups/0/name: must not be empty", 0), 0u);
+  // Two groups of one name gave periods.csv two columns of one name: refused, naming both.
+  EXPECT_EQ(with([](json& j) { j["groups"][1]["name"] = "steering"; }),
+            "/traffic/groups/1/name: group name \"steering\" is also the name of /traffic/groups/0; each group's name "
+            "labels its columns in periods.csv, give the groups different names");
+  EXPECT_EQ(with([](json& j) {
+              j["groups"][0]["name"] = "heavy tandem";
+              j["groups"][1]["name"] = "heavy_tandem";
+            }),
+            "/traffic/groups/1/name: group names \"heavy tandem\" (/traffic/groups/0) and \"heavy_tandem\" give the same "
+            "column label \"heavy_tandem\" in periods.csv; give the groups different names");
+  // Two groups of one type without names both take the type's name.
+  EXPECT_EQ(with([](json& j) {
+              j["groups"][0].erase("name");
+              j["groups"].push_back(j["groups"][0]);
+            }),
+            "/traffic/groups/2/name: group name \"steering\" (the type's name: the group has no \"name\") is also the "
+            "name of /traffic/groups/0; each group's name labels its columns in periods.csv, give the groups different "
+            "names");
+  EXPECT_EQ(with([](json& j) {
+              j["groups"].push_back(j["groups"][0]);
+              j["groups"][2]["name"] = "steering 2";
+            }),
+            "no error");
 }
 
 // Issue 11 (fuzzing): values that are each finite but whose totals overflow (found with

@@ -241,4 +241,11 @@ std::string csv_line(const std::vector<std::string>& cells) {
   return out;
 }
 
+std::string column_label(std::string_view name) {
+  std::string s(name);
+  for (char& c : s)
+    if (c == ' ' || c == ',' || c == '"' || c == '\t') c = '_';
+  return s;
+}
+
 }  // namespace irme::io

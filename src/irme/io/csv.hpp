@@ -65,4 +65,9 @@ std::string format_number(double value);
 std::string describe_number(double value);
 std::string csv_line(const std::vector<std::string>& cells);  // joined, with '\n'
 
+// The part of a header a name gives (a layer's in "E_<label>_MPa", a group's in periods.csv):
+// spaces, tabs, commas and double quotes become '_'. Two names with the same label would give
+// two columns of one name, which the readers refuse.
+std::string column_label(std::string_view name);
+
 }  // namespace irme::io

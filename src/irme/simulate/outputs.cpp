@@ -31,12 +31,7 @@ std::string fmt_reps(double r) {
 
 }  // namespace
 
-std::string column_label(const std::string& name) {
-  std::string s = name;
-  for (char& c : s)
-    if (c == ' ' || c == ',' || c == '"' || c == '\t') c = '_';
-  return s;
-}
+std::string column_label(const std::string& name) { return io::column_label(name); }
 
 std::string history_csv(const Project& p, const std::vector<HourRecord>& hours) {
   const auto& L = p.layers;

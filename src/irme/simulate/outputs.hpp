@@ -16,7 +16,8 @@
 
 namespace irme::simulate {
 
-// Column-safe label: spaces and commas become '_'.
+// Column-safe label: spaces and commas become '_' (io::column_label, which the readers' checks
+// of colliding names use too).
 std::string column_label(const std::string& name);
 
 std::string history_csv(const Project& p, const std::vector<HourRecord>& hours);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "irme/core/error.hpp"
+#include "irme/io/csv.hpp"
 #include "irme/io/json_input.hpp"
 
 namespace irme::traffic {
@@ -518,7 +519,26 @@ Traffic read_traffic(const json& v, const std::string& where) {
   const json& gs = v.at("groups");
   if (!gs.is_array() || gs.empty())
     throw InputError(gptr, "expected a non-empty array of axle groups, got " + gs.dump());
-  for (std::size_t i = 0; i < gs.size(); ++i) t.groups.push_back(read_group(gs[i], io::child_pointer(gptr, i)));
+  for (std::size_t i = 0; i < gs.size(); ++i) {
+    const std::string w = io::child_pointer(gptr, i);
+    t.groups.push_back(read_group(gs[i], w));
+    // A group's name labels its columns of the design's periods.csv (strain_<layer>_<group>_...):
+    // two groups of one name (or label) would give two columns that cannot be told apart.
+    const std::string& name = t.groups.back().name;
+    for (std::size_t j = 0; j < i; ++j) {
+      const std::string& other = t.groups[j].name;
+      if (io::column_label(other) != io::column_label(name)) continue;
+      const std::string given = gs[i].contains("name") ? "" : " (the type's name: the group has no \"name\")";
+      throw InputError(io::child_pointer(w, "name"),
+                       other == name
+                           ? fmt::format("group name \"{}\"{} is also the name of {}; each group's name labels its "
+                                         "columns in periods.csv, give the groups different names",
+                                         name, given, io::child_pointer(gptr, j))
+                           : fmt::format("group names \"{}\" ({}) and \"{}\" give the same column label \"{}\" in "
+                                         "periods.csv; give the groups different names",
+                                         other, io::child_pointer(gptr, j), name, io::column_label(name)));
+    }
+  }
   if (t.traffic_index && !(t.esal_per_truck() > 0.0)) {
     throw InputError(
         io::child_pointer(vptr, "traffic_index"),

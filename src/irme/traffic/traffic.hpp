@@ -162,7 +162,9 @@ double cumulative_trucks(double daily_trucks, double growth_rate, GrowthMode mod
 
 // Reads the "traffic" object (schema in docs/traffic.md). Strict: unknown keys, shares that do not
 // sum to 100 % (the message says the sum), negative counts or shares, a group with no brackets,
-// both or neither of the volume forms, a bad hour distribution — InputError naming the pointer.
+// both or neither of the volume forms, a bad hour distribution, a group name that is empty, holds
+// a control character or is (or labels columns as, io::column_label) another group's — InputError
+// naming the pointer (for a duplicate, both groups').
 Traffic read_traffic(const nlohmann::json& value, const std::string& where);
 
 }  // namespace irme::traffic
