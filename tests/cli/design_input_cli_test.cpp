@@ -105,4 +105,20 @@ TEST_F(DesignInputCli, DuplicateTrafficGroupNamesAreRefusedNamingBoth) {
             std::string::npos);
 }
 
+// A granular Tseng-Lytton model on the half-space stopped with the engine's "/points/260/z: ...
+// got inf" (its mid-depth); a subgrade model on a finite layer integrated through the layers below.
+TEST_F(DesignInputCli, ARuttingKindAgainstTheLayersPlaceIsRefusedNamingTheKind) {
+  json p = sacramento();
+  p["layers"][4]["rutting"]["kind"] = "granular";
+  std::string err = refused(p);
+  EXPECT_NE(err.find("error: /layers/4/rutting/kind: \"granular\" needs a finite layer"), std::string::npos) << err;
+  EXPECT_EQ(err.find("/points/"), std::string::npos) << err;
+  p = sacramento();
+  p["layers"][2]["rutting"]["kind"] = "subgrade";
+  err = refused(p);
+  EXPECT_NE(err.find("error: /layers/2/rutting/kind: \"subgrade\" integrates the strain down to integration_depth"),
+            std::string::npos)
+      << err;
+}
+
 }  // namespace

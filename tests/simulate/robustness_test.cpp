@@ -93,6 +93,16 @@ TEST(ProjectRobustness, ComputedModulusOutOfRangeSaysItIsComputed) {
                       0),
             0u)
       << msg;
+  // A dual spacing of 1 km under a 1 mm top lift (too costly for the engine): its "/points/0" is
+  // the bottom of layer 0 at wander position 1, named by the layer's thickness.
+  const Project wide = load_project(kExample, {"/layers/0/thickness=0.001", "/traffic/dual_spacing=1000"});
+  const std::string w = message_of([&] { HvsSimulation sim(wide); });
+  EXPECT_EQ(w.rfind("/layers/0/thickness: at the start of the test, in the strain model at the bottom of layer \"HMA top "
+                    "lift\" (depth 0.001 m) under the dual wheel at wander position 1 (offset -0.05 m), computed from "
+                    "the project: too costly to evaluate: ",
+                    0),
+            0u)
+      << w;
 }
 
 // "HMA bottom,lift" next to "HMA bottom lift" gave history.csv two "E_HMA_bottom_lift_MPa"

@@ -60,6 +60,21 @@ DesignLayer parse_design_layer(const json& v, const std::string& where, bool las
     if (!none) L.asphalt_rutting = materials::read_asphalt_rutting(r != v.end() ? *r : json{{"model", "mepdg"}}, rw, dir);
   } else if (r != v.end() && !none) {
     L.unbound_rutting = materials::read_unbound_rutting(*r, rw, last ? materials::UnboundRutKind::subgrade : materials::UnboundRutKind::granular, dir);
+    // A kind given against the layer's place: the granular law takes the strain at the layer's
+    // mid-depth times its thickness (the half-space has neither: an infinite evaluation depth),
+    // the subgrade law integrates the strain down to integration_depth below the layer's top
+    // (on a finite layer: through the layers below it).
+    const bool granular = L.unbound_rutting->kind == materials::UnboundRutKind::granular;
+    if (granular && last)
+      throw InputError(child_pointer(rw, "kind"),
+                       "\"granular\" needs a finite layer (its rut is the strain at mid-depth times the thickness), and the "
+                       "last layer is the half-space: use \"subgrade\" (the default there)");
+    if (!granular && !last)
+      throw InputError(child_pointer(rw, "kind"),
+                       fmt::format("\"subgrade\" integrates the strain down to integration_depth ({} m) below the layer's "
+                                   "top, through the layers below this {} m layer; it is for the last layer (the half-space): "
+                                   "use \"granular\" (the default here)",
+                                   io::format_number(L.unbound_rutting->integration_depth_m), io::format_number(L.spec.thickness_m)));
   }
   return L;
 }

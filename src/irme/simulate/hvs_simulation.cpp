@@ -6,6 +6,8 @@
 #include <limits>
 #include <set>
 
+#include <fmt/core.h>
+
 #include "irme/core/error.hpp"
 #include "irme/engine/driver.hpp"
 #include "irme/io/csv.hpp"
@@ -98,6 +100,16 @@ HvsSimulation::HvsSimulation(Project project) : project_(std::move(project)), mo
       const auto st = structure(conditions(s0, 0.0, P, t.speed_m_per_s));
       models_->traffic.emplace(P, ResponseModel(st, dual_wheel(t, P), strain_points));
     }
+  } catch (const response::PointError& e) {
+    // Point i of the strain model is asphalt layer i / W's bottom at wander position i % W: name
+    // that layer (its thickness sets the depth), not the computed point ("/points/0").
+    const std::size_t W = t.wander.size(), a = e.point() / W, w = e.point() % W;
+    rethrow_computed(e,
+                     fmt::format("at the start of the test, in the strain model at the bottom of layer \"{}\" (depth {} "
+                                 "m) under the dual wheel at wander position {} (offset {} m)",
+                                 layers[a].name, io::format_number(project_.depth_of_top_m(a) + layers[a].thickness_m), w + 1,
+                                 io::format_number(t.wander[w].offset_m)),
+                     "/layers/" + std::to_string(a) + "/thickness");
   } catch (const InputError& e) {
     rethrow_computed(e, "at the start of the test, in the strain model (the dual wheel and the bottom of each "
                         "asphalt layer at each wander position)");
