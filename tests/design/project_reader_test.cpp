@@ -62,4 +62,25 @@ TEST(DesignProjectReader, ARuttingKindMustSuitTheLayersPlace) {
   EXPECT_EQ(p.layers[2].unbound_rutting->kind, irme::materials::UnboundRutKind::subgrade);
 }
 
+// modulus_factor 1e-9 made a 0.6 Pa asphalt (a total rut of 2.7e11 mm, exit 0); the design's
+// multiplicative factors are 0.01 .. 100.
+TEST(DesignProjectReader, MultiplicativeFactorsAreWithinTwoOrdersOfMagnitude) {
+  json d = doc();
+  d["layers"][0]["modulus_factor"] = 1e-9;
+  EXPECT_EQ(error_of(d), "/layers/0/modulus_factor: must be between 0.01 and 100, got 1e-09");
+  d["layers"][0]["modulus_factor"] = 101;
+  EXPECT_EQ(error_of(d), "/layers/0/modulus_factor: must be between 0.01 and 100, got 101");
+  d["layers"][0]["modulus_factor"] = -1;
+  EXPECT_EQ(error_of(d), "/layers/0/modulus_factor: must be between 0.01 and 100, got -1");
+  d = doc();
+  d["shift_factor"] = 1e-9;
+  EXPECT_EQ(error_of(d), "/shift_factor: must be between 0.01 and 100, got 1e-09");
+  d["shift_factor"] = 1e6;
+  EXPECT_EQ(error_of(d), "/shift_factor: must be between 0.01 and 100, got 1000000");
+  d = doc();
+  d["shift_factor"] = 100;
+  d["layers"][0]["modulus_factor"] = 0.01;
+  EXPECT_EQ(error_of(d), "no error");
+}
+
 }  // namespace

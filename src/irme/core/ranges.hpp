@@ -29,6 +29,10 @@ inline constexpr ValueRange kPavementTemperatureRange_C{-100.0, 100.0, "between 
 // surface treatment to 100 m, far beyond any real layer. Above, a value is a unit mistake (a
 // thickness of 1e8 m made `irme design` allocate sublayers and depths without bound); below 1 mm
 // the response at the layer's bottom metres from a tyre is too costly to evaluate.
+// A design's multiplicative factors on a law's own scale: an asphalt layer's modulus_factor (on the
+// master curve) and the shift factor φ (on the fatigue life). Beyond two orders of magnitude a
+// value is no longer a correction (modulus_factor 1e-9 made a 0.6 Pa asphalt and a 2.7e11 mm rut).
+inline constexpr ValueRange kDesignFactorRange{0.01, 100.0, "between 0.01 and 100"};
 inline constexpr ValueRange kLayerThicknessRange_m{1e-3, 100.0, "between 1 mm and 100 m"};
 
 }  // namespace irme

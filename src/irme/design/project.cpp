@@ -7,6 +7,7 @@
 #include <fmt/core.h>
 
 #include "irme/core/error.hpp"
+#include "irme/core/ranges.hpp"
 #include "irme/design/design.hpp"
 #include "irme/io/csv.hpp"
 #include "irme/io/json_input.hpp"
@@ -35,6 +36,13 @@ int integer_field(const json& object, std::string_view key, const std::string& w
   return static_cast<int>(v);
 }
 
+// A multiplicative factor of the design file (modulus_factor, shift_factor): kDesignFactorRange.
+double design_factor(double value, const std::string& where) {
+  if (!kDesignFactorRange.contains(value))
+    throw InputError(where, std::string("must be ") + kDesignFactorRange.text + ", got " + io::format_number(value));
+  return value;
+}
+
 const std::vector<std::string> kDesignLayerKeys = {"thermal", "modulus_factor", "rutting", "seasonal"};
 
 DesignLayer parse_design_layer(const json& v, const std::string& where, bool last, const std::filesystem::path& dir,
@@ -47,7 +55,7 @@ DesignLayer parse_design_layer(const json& v, const std::string& where, bool las
   if (auto t = v.find("thermal"); t != v.end()) L.thermal = climate::read_thermal(*t, child_pointer(where, "thermal"), defaults);
   if (auto f = optional_number(v, "modulus_factor", where)) {
     if (!asphalt) throw InputError(child_pointer(where, "modulus_factor"), "only asphalt layers take a modulus_factor (unbound layers: E0)");
-    L.modulus_factor = positive(*f, child_pointer(where, "modulus_factor"));
+    L.modulus_factor = design_factor(*f, child_pointer(where, "modulus_factor"));
   }
   if (auto s = v.find("seasonal"); s != v.end()) {
     if (asphalt) throw InputError(child_pointer(where, "seasonal"), "only unbound layers take a seasonal factor");
@@ -254,7 +262,7 @@ DesignProject parse_design_project(const json& doc, const std::filesystem::path&
   p.directory = directory;
   if (doc.contains("name")) p.name = io::string_field(doc, "name", "");
   if (doc.contains("description")) p.description = io::string_field(doc, "description", "");
-  if (auto phi = optional_number(doc, "shift_factor", "")) p.shift_factor = positive(*phi, "/shift_factor");
+  if (auto phi = optional_number(doc, "shift_factor", "")) p.shift_factor = design_factor(*phi, "/shift_factor");
   auto it = doc.find("layers");
   if (it == doc.end()) throw InputError("/layers", "missing required field");
   if (!it->is_array() || it->size() < 2) throw InputError("/layers", "expected an array of at least two layers, got " + it->dump().substr(0, 80));
