@@ -27,6 +27,9 @@ struct DesignOptions {
   bool progress = false;
   bool exact = false;
   std::string report;
+  // --realisations and --seed as given, read by the variability block's rules (one rule:
+  // reliability::realisations_from_text, seed_from_text) into the two below.
+  std::optional<std::string> realisations_text, seed_text;
   std::optional<int> realisations;  // Monte Carlo (docs/reliability.md)
   std::optional<std::uint64_t> seed;
   unsigned threads = 0;
@@ -90,9 +93,11 @@ void run_monte_carlo_command(const DesignOptions& o, const irme::reliability::Re
   }
 }
 
-void run_design_command(const DesignOptions& o) {
+void run_design_command(DesignOptions o) {
   using namespace irme::design;
   const auto t0 = std::chrono::steady_clock::now();
+  if (o.realisations_text) o.realisations = irme::reliability::realisations_from_text(*o.realisations_text, "--realisations");
+  if (o.seed_text) o.seed = irme::reliability::seed_from_text(*o.seed_text, "--seed");
   const auto rp = irme::reliability::read_reliability_project(o.project, o.sets);
   const int n = o.realisations ? *o.realisations : rp.variability ? rp.variability->realisations : 0;
   if (n > 0) {
@@ -162,7 +167,7 @@ const irme::cli::CommandRegistrar registrar(70, [](CLI::App& app) {
       "  irme design examples/design-sacramento/project.json -o out/sacramento\n"
       "  irme design examples/design-sacramento/project.json -o out/phi2 --set /shift_factor=2\n\n"
       "Monte Carlo (docs/reliability.md): with a \"variability\" block (or --realisations N > 0) the\n"
-      "command runs N realisations with random layer thicknesses (normal, truncated > 0) and moduli\n"
+      "command runs N realisations with random layer thicknesses (normal, truncated to 1 mm .. 100 m) and moduli\n"
       "(lognormal) and writes, besides the outputs of the mean project, reliability.csv (failure\n"
       "probability and 10/50/90 % of PWC and rut per increment), realisations.csv, reliability.svg,\n"
       "bands.svg and summary.json's \"reliability\" object. Same seed, same bytes for any --threads.\n"
@@ -177,11 +182,10 @@ const irme::cli::CommandRegistrar registrar(70, [](CLI::App& app) {
   cmd->add_flag("--progress", opts->progress, "Progress on stderr");
   cmd->add_flag("--exact", opts->exact, "Brute force: one layered solve per distinct tyre load and period (no interpolation)");
   irme::cli::add_report_option(cmd, opts->report);
-  cmd->add_option("--realisations", opts->realisations,
-                  "Monte Carlo realisations of the project's variability block (default: its \"realisations\", 60; "
-                  "0 = the deterministic run)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", opts->seed, "Seed of the random streams (default: the block's \"seed\", 1)");
+  cmd->add_option("--realisations", opts->realisations_text,
+                  "Monte Carlo realisations of the project's variability block, 0 .. 10000000 (default: its \"realisations\", 60; "
+                  "0 = the deterministic run)");
+  cmd->add_option("--seed", opts->seed_text, "Seed of the random streams, 0 .. 2^64 - 1 (default: the block's \"seed\", 1)");
   cmd->add_option("--threads", opts->threads, "Threads (default 0 = all cores): the realisations of a Monte Carlo run, or a deterministic run's reference solves and axle groups; outputs do not depend on it");
   cmd->callback([opts] { run_design_command(*opts); });
 });

@@ -36,6 +36,21 @@ TEST_F(CliTest, DesignMonteCarloBadInputExitsTwo) {
   auto r = run("design '" + kProject + "' -o '" + path("x") + "' --realisations -2");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--realisations"), std::string::npos) << r.err;
+  // --seed and --realisations follow the variability block's rules (they wrapped to 2^64 - 1 and
+  // ran 2e7 realisations).
+  for (const char* bad : {"-1", "1e23", "18446744073709551616"}) {
+    r = run("design '" + kProject + "' -o '" + path("x") + "' --seed " + bad);
+    EXPECT_EQ(r.code, 2) << bad;
+    EXPECT_NE(r.err.find(std::string("error: --seed: expected a whole number 0 .. 18446744073709551615, got ") + bad),
+              std::string::npos)
+        << r.err;
+  }
+  r = run("design '" + kProject + "' -o '" + path("x") + "' --realisations 20000000");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("error: --realisations: must be 0 (deterministic) or a positive number up to 10000000, got 20000000"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(path("x")));
   r = run("design '" + kProject + "' -o '" + path("x") + "' --set /variability/layers/AB/modulus_sdf=0.5");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("/variability/layers/AB/modulus_sdf"), std::string::npos) << r.err;

@@ -160,3 +160,26 @@ TEST_F(BatchTest, ManifestProblemsAreInputErrors) {
   }
   EXPECT_EQ(rl::split_set(" /a=1 ; /b=\"x y\";;"), (std::vector<std::string>{"/a=1", "/b=\"x y\""}));
 }
+
+// A manifest's realisations column goes through the variability block's rule (0 .. 10^7), as
+// `irme design --realisations` does: 20000000 was accepted (days of work).
+TEST(BatchRow, RealisationsFollowTheVariabilityBlocksRule) {
+  rl::Manifest m;
+  m.directory = ".";
+  for (const auto& [text, message] :
+       {std::pair<std::string, std::string>{"20000000", "realisations: must be 0 (deterministic) or a positive number up to 10000000, got 20000000"},
+        {"-1", "realisations: must be 0 (deterministic) or a positive number up to 10000000, got -1"},
+        {"2.5", "realisations: expected a whole number of realisations (>= 0), got 2.5"},
+        {"many", "realisations: expected a whole number of realisations (>= 0), got \"many\""}}) {
+    rl::ManifestRow row;
+    row.id = "r";
+    row.project = "missing.json";
+    row.realisations = text;
+    try {
+      rl::run_design_row(m, row);
+      ADD_FAILURE() << text << ": no error";
+    } catch (const irme::InputError& e) {
+      EXPECT_EQ(std::string(e.what()), message) << text;
+    }
+  }
+}

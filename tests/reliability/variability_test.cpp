@@ -1,5 +1,6 @@
 // The variability block reader (strict) and the sampling of realisations against closed forms.
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <string>
 
@@ -67,6 +68,38 @@ TEST(Variability, BadValuesNameTheField) {
   EXPECT_NE(error_of(json::parse(R"({"layers": {"subgrade": {"thickness_cov": 0.1}}})")).find("half-space"), std::string::npos);
   EXPECT_NE(error_of(json::parse(R"({"layers": {"AC": {"cov": 0.1}}})")).find("unknown key 'cov'"), std::string::npos);
   EXPECT_NE(error_of(json::parse(R"({"shift_factor_sdf": "big"})")).find("/variability/shift_factor_sdf"), std::string::npos);
+}
+
+// The block's rules for realisations and seed are also those of the command line's text
+// (--realisations, --seed) and of a batch manifest's column: --seed -1 used to wrap to 2^64 - 1.
+TEST(Variability, CommandLineTextFollowsTheBlocksRules) {
+  EXPECT_EQ(rl::realisations_from_text("60", "--realisations"), 60);
+  EXPECT_EQ(rl::realisations_from_text("0", "--realisations"), 0);
+  EXPECT_EQ(rl::realisations_from_text("10000000", "--realisations"), 10000000);
+  EXPECT_EQ(rl::seed_from_text("0", "--seed"), 0u);
+  EXPECT_EQ(rl::seed_from_text("18446744073709551615", "--seed"), 18446744073709551615u);
+  const auto message = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const irme::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  for (const char* bad : {"-1", "18446744073709551616", "1e23", "99999999999999999999999", "1.5"})
+    EXPECT_EQ(message([&] { rl::seed_from_text(bad, "--seed"); }),
+              std::string("--seed: expected a whole number 0 .. 18446744073709551615, got ") + bad);
+  EXPECT_EQ(message([&] { rl::seed_from_text("seven", "--seed"); }),
+            "--seed: expected a whole number 0 .. 18446744073709551615, got \"seven\"");
+  EXPECT_EQ(message([&] { rl::realisations_from_text("20000000", "--realisations"); }),
+            "--realisations: must be 0 (deterministic) or a positive number up to 10000000, got 20000000");
+  EXPECT_EQ(message([&] { rl::realisations_from_text("-1", "--realisations"); }),
+            "--realisations: must be 0 (deterministic) or a positive number up to 10000000, got -1");
+  EXPECT_EQ(message([&] { rl::realisations_from_text("1e400", "--realisations"); }).rfind("--realisations: ", 0), 0u);
+  // The block itself says the same about the same values.
+  EXPECT_EQ(error_of(json::parse(R"({"seed": -1})")), "/variability/seed: expected a whole number 0 .. 18446744073709551615, got -1");
+  EXPECT_EQ(error_of(json::parse(R"({"realisations": 20000000})")),
+            "/variability/realisations: must be 0 (deterministic) or a positive number up to 10000000, got 20000000");
 }
 
 // Thickness: N(μ, (CoV·μ)²) truncated to a layer's range [1 mm, 100 m] (the upper end is 1000 σ

@@ -77,16 +77,8 @@ std::vector<std::string> split_set(const std::string& set) {
 }
 
 RowResult run_design_row(const Manifest& manifest, const ManifestRow& row) {
-  std::optional<int> realisations;
-  if (!row.realisations.empty()) {
-    int v = 0;
-    const char* b = row.realisations.data();
-    const auto [p, ec] = std::from_chars(b, b + row.realisations.size(), v);
-    if (ec != std::errc() || p != b + row.realisations.size())
-      throw InputError("realisations", fmt::format("expected a whole number >= 0 (or empty), got \"{}\"", row.realisations));
-    if (v < 0) throw InputError("realisations", fmt::format("must be >= 0 (0 = deterministic), got {}", v));
-    realisations = v;
-  }
+  std::optional<int> realisations;  // the variability block's rule (0 .. 10^7), as for irme design --realisations
+  if (!row.realisations.empty()) realisations = realisations_from_text(row.realisations, "realisations");
   if (row.project.empty()) throw InputError("project", "empty project file name");
   fs::path project = row.project;
   if (project.is_relative()) project = manifest.directory / project;

@@ -38,28 +38,63 @@ double sdf_value(const nlohmann::json& obj, const char* key, const std::string& 
 
 }  // namespace
 
+namespace {
+
+// The rules, with `shown` the value as the user wrote it (for messages).
+int realisations_rule(const nlohmann::json& value, const std::string& where, const std::string& shown) {
+  if (!value.is_number() || !(value.is_number_integer() || value.is_number_unsigned() ||
+                              std::floor(value.get<double>()) == value.get<double>())) {
+    throw InputError(where, "expected a whole number of realisations (>= 0), got " + shown);
+  }
+  const double n = value.get<double>();
+  if (n < 0 || n > kMaxRealisations)
+    throw InputError(where, fmt::format("must be 0 (deterministic) or a positive number up to {}, got {}", kMaxRealisations, shown));
+  return static_cast<int>(n);
+}
+
+std::uint64_t seed_rule(const nlohmann::json& value, const std::string& where, const std::string& shown) {
+  if (value.is_number_unsigned()) return value.get<std::uint64_t>();
+  if (value.is_number_integer() && value.get<std::int64_t>() >= 0) return static_cast<std::uint64_t>(value.get<std::int64_t>());
+  throw InputError(where, "expected a whole number 0 .. 18446744073709551615, got " + shown);
+}
+
+// Command-line text as the JSON value it spells (a number), or else as a string (refused by the
+// rules); `shown` is the text itself, quoted unless it is JSON.
+nlohmann::json option_value(std::string_view text, const std::string& where, std::string& shown) {
+  auto v = io::parse_json_value(text, where);
+  shown = v ? std::string(text) : nlohmann::json(std::string(text)).dump();
+  return v ? *v : nlohmann::json(std::string(text));
+}
+
+}  // namespace
+
+int read_realisations(const nlohmann::json& value, const std::string& where) {
+  return realisations_rule(value, where, value.dump());
+}
+
+std::uint64_t read_seed(const nlohmann::json& value, const std::string& where) { return seed_rule(value, where, value.dump()); }
+
+int realisations_from_text(std::string_view text, const std::string& where) {
+  std::string shown;
+  const auto v = option_value(text, where, shown);
+  return realisations_rule(v, where, shown);
+}
+
+std::uint64_t seed_from_text(std::string_view text, const std::string& where) {
+  std::string shown;
+  const auto v = option_value(text, where, shown);
+  return seed_rule(v, where, shown);
+}
+
 Variability read_variability(const nlohmann::json& block, const std::string& pointer,
                              const std::vector<std::string>& layer_names) {
   io::require_object(block, pointer);
   io::check_keys(block, {"realisations", "seed", "layers", "shift_factor_sdf"}, pointer);
   Variability v;
   v.layers.assign(layer_names.size(), LayerVariability{});
-  if (auto it = block.find("realisations"); it != block.end()) {
-    const std::string w = child_pointer(pointer, "realisations");
-    if (!it->is_number() || !(it->is_number_integer() || it->is_number_unsigned() ||
-                              std::floor(it->get<double>()) == it->get<double>())) {
-      throw InputError(w, "expected a whole number of realisations (>= 0), got " + it->dump());
-    }
-    const double n = it->get<double>();
-    if (n < 0 || n > 1e7) throw InputError(w, fmt::format("must be 0 (deterministic) or a positive number up to 10000000, got {}", it->dump()));
-    v.realisations = static_cast<int>(n);
-  }
-  if (auto it = block.find("seed"); it != block.end()) {
-    const std::string w = child_pointer(pointer, "seed");
-    if (it->is_number_unsigned()) v.seed = it->get<std::uint64_t>();
-    else if (it->is_number_integer() && it->get<std::int64_t>() >= 0) v.seed = static_cast<std::uint64_t>(it->get<std::int64_t>());
-    else throw InputError(w, "expected a whole number 0 .. 18446744073709551615, got " + it->dump());
-  }
+  if (auto it = block.find("realisations"); it != block.end())
+    v.realisations = read_realisations(*it, child_pointer(pointer, "realisations"));
+  if (auto it = block.find("seed"); it != block.end()) v.seed = read_seed(*it, child_pointer(pointer, "seed"));
   if (block.contains("shift_factor_sdf")) v.shift_factor_sdf = sdf_value(block, "shift_factor_sdf", pointer);
   if (auto it = block.find("layers"); it != block.end()) {
     const std::string w = child_pointer(pointer, "layers");

@@ -24,6 +24,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -31,6 +32,7 @@
 namespace irme::reliability {
 
 inline constexpr int kDefaultRealisations = 60;
+inline constexpr int kMaxRealisations = 10000000;
 // Upper bounds of the block's spreads: a thickness CoV above 100 % is no longer a normal spread
 // about the thickness, and an Sdf of 10 is already an order of magnitude per standard deviation
 // (realistic values: CoV 0.03-0.3, Sdf 1.1-2).
@@ -56,6 +58,17 @@ struct Variability {
 // outside 0 .. 10^7 or not a whole number, a seed that is not an unsigned 64-bit whole number.
 Variability read_variability(const nlohmann::json& block, const std::string& pointer,
                              const std::vector<std::string>& layer_names);
+
+// The block's rules for its realisations and seed, also for the same values given elsewhere
+// (`irme design --realisations N --seed S`, a batch manifest's realisations column): one rule.
+//   realisations: a whole number 0 .. kMaxRealisations (1e3 and 5.0 are whole numbers);
+//   seed: a whole number 0 .. 2^64 - 1 (-1, 1e23 and 18446744073709551616 are refused, not wrapped).
+// InputError(where, "... got <value>"). The *_from_text forms read command-line text as JSON (a
+// number), anything else as a string that is then refused.
+int read_realisations(const nlohmann::json& value, const std::string& where);
+std::uint64_t read_seed(const nlohmann::json& value, const std::string& where);
+int realisations_from_text(std::string_view text, const std::string& where);
+std::uint64_t seed_from_text(std::string_view text, const std::string& where);
 
 // One realisation's sampled values.
 struct Sample {
