@@ -34,7 +34,6 @@ struct CalibrateOptions {
 void run_calibrate(const CalibrateOptions& o) {
   using namespace irme::simulate;
   const auto t0 = std::chrono::steady_clock::now();
-  if (o.output == "-") throw irme::InputError("-o", "calibrate writes a folder of files; give a directory, not \"-\"");
   auto doc = irme::io::read_json_file(o.project);
   apply_overrides(doc, o.sets);
   auto dir = std::filesystem::path(o.project).parent_path();
@@ -46,11 +45,9 @@ void run_calibrate(const CalibrateOptions& o) {
     auto inputs = p.input_files;
     inputs.push_back(o.project);
     inputs.push_back(o.measured);
-    for (const char* name : {"calibration.json", "deflections.csv", "calibration.svg", "provenance.json"}) {
-      irme::io::ensure_not_input(std::filesystem::path(o.output) / name, inputs);
-      irme::io::check_output_target(std::filesystem::path(o.output) / name);  // before the fit, not after
-    }
-    irme::cli::check_report_option(o.report, inputs);
+    const std::vector<std::string> names = {"calibration.json", "deflections.csv", "calibration.svg", "provenance.json"};
+    irme::cli::check_output_folder(o.output, names, inputs, "calibrate");  // before the fit, not after
+    irme::cli::check_report_option(o.report, inputs, o.output, names);
   }
   CalibrationOptions co;
   if (!o.parameters.empty()) co.parameters = o.parameters;

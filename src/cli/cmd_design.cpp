@@ -16,6 +16,7 @@
 #include "irme/design/design.hpp"
 #include "irme/io/atomic_file.hpp"
 #include "irme/reliability/monte_carlo.hpp"
+#include "irme/reliability/outputs.hpp"
 
 namespace {
 
@@ -47,16 +48,24 @@ nlohmann::ordered_json design_inputs(const DesignOptions& o, const irme::design:
   return inputs;
 }
 
+// The files a run writes into OUTDIR: the design's, a Monte Carlo run's reliability files, and
+// provenance.json.
+std::vector<std::string> output_names(bool monte_carlo) {
+  std::vector<std::string> names = irme::design::kDesignOutputFiles;
+  if (monte_carlo)
+    names.insert(names.end(), irme::reliability::kReliabilityOutputFiles.begin(), irme::reliability::kReliabilityOutputFiles.end());
+  names.push_back("provenance.json");
+  return names;
+}
+
 // Monte Carlo: N realisations of the project's variability block (docs/reliability.md).
 void run_monte_carlo_command(const DesignOptions& o, const irme::reliability::ReliabilityProject& rp, int n) {
   using namespace irme::reliability;
   const auto t0 = std::chrono::steady_clock::now();
   const auto& project = rp.design;
-  for (const char* name : {"distress.csv", "periods.csv", "summary.json", "distress.svg", "moduli.svg", "damage.svg",
-                           "temperatures.svg", "reliability.csv", "realisations.csv", "reliability.svg", "bands.svg",
-                           "provenance.json"})
-    irme::io::ensure_not_input(std::filesystem::path(o.output) / name, project.input_files);
-  irme::cli::check_report_option(o.report, project.input_files);
+  const auto names = output_names(true);
+  irme::cli::check_output_folder(o.output, names, project.input_files, "design");
+  irme::cli::check_report_option(o.report, project.input_files, o.output, names);
   MonteCarloOptions mo;
   mo.realisations = n;
   mo.seed = o.seed.value_or(rp.variability->seed);
@@ -108,10 +117,9 @@ void run_design_command(DesignOptions o) {
     return;
   }
   const DesignProject& project = rp.design;
-  for (const char* name : {"distress.csv", "periods.csv", "summary.json", "distress.svg", "moduli.svg", "damage.svg", "temperatures.svg",
-                           "provenance.json"})
-    irme::io::ensure_not_input(std::filesystem::path(o.output) / name, project.input_files);
-  irme::cli::check_report_option(o.report, project.input_files);
+  const auto names = output_names(false);
+  irme::cli::check_output_folder(o.output, names, project.input_files, "design");
+  irme::cli::check_report_option(o.report, project.input_files, o.output, names);
   DesignRunOptions ro;
   ro.exact = o.exact;
   ro.threads = o.threads;

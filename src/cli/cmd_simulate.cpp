@@ -30,14 +30,11 @@ struct SimulateOptions {
 void run_simulate(const SimulateOptions& o) {
   using namespace irme::simulate;
   const auto t0 = std::chrono::steady_clock::now();
-  if (o.output == "-") throw irme::InputError("-o", "simulate writes a folder of files; give a directory, not \"-\"");
   const Project project = load_project(o.project, o.sets);
-  for (const char* name : {"history.csv", "deflections.csv", "summary.json", "deflections.svg", "moduli.svg", "damage.svg",
-                           "provenance.json"}) {
-    irme::io::ensure_not_input(std::filesystem::path(o.output) / name, project.input_files);
-    irme::io::check_output_target(std::filesystem::path(o.output) / name);  // before the run, not after
-  }
-  irme::cli::check_report_option(o.report, project.input_files);
+  const std::vector<std::string> names = {"history.csv", "deflections.csv", "summary.json", "deflections.svg",
+                                          "moduli.svg",  "damage.svg",      "provenance.json"};
+  irme::cli::check_output_folder(o.output, names, project.input_files, "simulate");  // before the run, not after
+  irme::cli::check_report_option(o.report, project.input_files, o.output, names);
   const HvsSimulation sim(project);
   MemoryRecorder rec;
   RunOptions ro;

@@ -249,6 +249,9 @@ DesignResult run_design(const DesignProject& project, const DesignRunOptions& op
 
 // distress.csv, periods.csv, summary.json, distress.svg, moduli.svg, damage.svg, temperatures.svg.
 std::vector<io::OutputFile> design_outputs(const DesignProject& project, const DesignResult& result);
+// The names of design_outputs()' files, in order (the CLI adds provenance.json).
+inline const std::vector<std::string> kDesignOutputFiles = {"distress.csv", "periods.csv",    "summary.json",    "distress.svg",
+                                                            "moduli.svg",   "damage.svg",     "temperatures.svg"};
 void write_design_outputs(const DesignProject& project, const DesignResult& result, const std::filesystem::path& outdir);
 
 }  // namespace irme::design

@@ -40,5 +40,9 @@ struct ReliabilityReport {
 
 nlohmann::json reliability_json(const ReliabilityReport& r);
 std::vector<io::OutputFile> reliability_outputs(const ReliabilityReport& r);
+// The names of reliability_outputs()' files, in order: what a Monte Carlo design writes besides
+// the design's own files (design::kDesignOutputFiles).
+inline const std::vector<std::string> kReliabilityOutputFiles = {"reliability.csv", "realisations.csv", "reliability.svg",
+                                                                 "bands.svg"};
 
 }  // namespace irme::reliability

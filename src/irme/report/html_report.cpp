@@ -436,14 +436,17 @@ std::string html_report(const fs::path& outdir) {
   return h;
 }
 
+bool report_reads(const fs::path& file) {
+  const auto ext = file.extension().string();
+  return ext == ".json" || ext == ".svg" || ext == ".csv";
+}
+
 void write_html_report(const fs::path& outdir, const fs::path& html_path) {
   std::error_code ec;
   if (fs::is_directory(html_path, ec)) throw InputError(html_path.string(), "is a directory; give a file name for the report");
   std::vector<fs::path> read;
-  for (const auto& e : fs::directory_iterator(outdir, ec)) {
-    const auto ext = e.path().extension().string();
-    if (ext == ".json" || ext == ".svg" || ext == ".csv") read.push_back(e.path());
-  }
+  for (const auto& e : fs::directory_iterator(outdir, ec))
+    if (report_reads(e.path())) read.push_back(e.path());
   io::ensure_not_input(html_path, read);
   const std::string html = html_report(outdir);
   io::write_file_atomically(html_path, html);

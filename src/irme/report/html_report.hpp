@@ -26,4 +26,9 @@ std::string html_report(const std::filesystem::path& outdir);
 // that the report reads.
 void write_html_report(const std::filesystem::path& outdir, const std::filesystem::path& html_path);
 
+// Whether the report reads a file of this name when it lies in the folder (*.json, *.svg,
+// *.csv): a report path naming such a file there is refused (by write_html_report, and up front
+// by the commands' --report check).
+bool report_reads(const std::filesystem::path& file);
+
 }  // namespace irme::report

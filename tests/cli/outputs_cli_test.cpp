@@ -1,0 +1,60 @@
+// Output paths of the commands that write a folder (design, simulate, calibrate), as a user gives
+// them: a bad --report is exit 2 before anything runs or is written.
+#include <filesystem>
+#include <string>
+
+#include "support/cli_fixture.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using irme::test::slurp;
+
+const std::string kDesign = "'" + std::string(IRME_TEST_DATA_DIR) + "/design-mc/project.json' --set /time/design_life_years=1";
+const std::string kShort = "'" + std::string(IRME_SOURCE_DIR) + "/tests/simulate/data/short-project.json'";
+
+class OutputsCli : public irme::test::CliTest {
+ protected:
+  // `irme <command> -o out --report <report>` is refused naming --report, with nothing written.
+  void report_refused(const std::string& command, const std::string& report, const std::string& says) {
+    const auto r = run(command + " -o '" + path("out") + "' --report '" + report + "'");
+    EXPECT_EQ(r.code, 2) << report << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("error: --report: '" + report + "' " + says, 0), 0u) << r.err;
+    EXPECT_FALSE(fs::exists(path("out"))) << report << ": nothing may be written";
+  }
+};
+
+// `--report out/distress.csv` (or `--report out`) exited 2 only after the whole folder had been
+// written ("refusing to overwrite input file 'out/distress.csv'").
+TEST_F(OutputsCli, AReportPathInTheWayOfTheOutputsIsRefusedBeforeTheRun) {
+  const std::string design = "design " + kDesign + " --realisations 0 -q";
+  report_refused(design, path("out/distress.csv"), "is one of the files this run writes in");
+  report_refused(design, path("out/provenance.json"), "is one of the files this run writes in");
+  report_refused(design, path("out"), "is the output folder (-o ");
+  report_refused(design, path("out") + "/", "is the output folder (-o ");
+  report_refused(design, path("out/../out"), "is the output folder (-o ");
+  report_refused(design, path("."), "is a directory");
+  report_refused(design, path("out/distress.csv/report.html"), "lies inside ");
+  report_refused(design, path("out/notes.csv"), "is in the output folder, and the report reads every .json, .svg and .csv file there");
+  // A Monte Carlo run's own files.
+  report_refused("design " + kDesign + " --realisations 2 -q", path("out/bands.svg"), "is one of the files this run writes in");
+  // A folder above the output folder would be a directory after the run.
+  {
+    const auto r = run("design " + kDesign + " --realisations 0 -o '" + path("out/run") + "' --report '" + path("out") + "' -q");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("is a folder holding the output folder"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("out")));
+  }
+  // simulate and calibrate go through the same check.
+  report_refused("simulate " + kShort + " -q", path("out/history.csv"), "is one of the files this run writes in");
+  report_refused("simulate " + kShort + " -q", path("out"), "is the output folder (-o ");
+  ASSERT_EQ(run("simulate " + kShort + " -o '" + path("m") + "' -q").code, 0);
+  report_refused("calibrate " + kShort + " --measured '" + path("m/deflections.csv") + "'", path("out/calibration.json"),
+                 "is one of the files this run writes in");
+  // A report beside the outputs, under another name, is written.
+  const auto ok = run(design + " -o '" + path("out") + "' --report '" + path("out/report.html") + "'");
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  EXPECT_NE(slurp(path("out/report.html")).find("distress.csv"), std::string::npos);
+}
+
+}  // namespace
