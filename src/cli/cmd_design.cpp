@@ -1,4 +1,5 @@
 // irme design — a pavement's whole life under mixed traffic and climate (docs/design-simulation.md).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -58,6 +59,18 @@ std::vector<std::string> output_names(bool monte_carlo) {
   return names;
 }
 
+// The other mode's files that a run of this mode does not write: removed from OUTDIR with the
+// write (unless inputs), so that a deterministic run into the folder of a Monte Carlo run leaves
+// no reliability.csv of the old run for `irme report` to show.
+std::vector<std::filesystem::path> other_mode_files(const DesignOptions& o, bool monte_carlo,
+                                                    const std::vector<std::filesystem::path>& inputs) {
+  const auto mine = output_names(monte_carlo);
+  std::vector<std::string> other;
+  for (const auto& name : output_names(!monte_carlo))
+    if (std::find(mine.begin(), mine.end(), name) == mine.end()) other.push_back(name);
+  return irme::cli::obsolete_outputs(o.output, other, inputs);
+}
+
 // Monte Carlo: N realisations of the project's variability block (docs/reliability.md).
 void run_monte_carlo_command(const DesignOptions& o, const irme::reliability::ReliabilityProject& rp, int n) {
   using namespace irme::reliability;
@@ -84,7 +97,7 @@ void run_monte_carlo_command(const DesignOptions& o, const irme::reliability::Re
   const MonteCarloResult r = run_monte_carlo(project, *rp.variability, mo);
   auto files = monte_carlo_outputs(project, r);
   files.push_back(irme::cli::provenance_output(project.input_files, design_inputs(o, project)));
-  irme::io::write_files_atomically(o.output, files);
+  irme::io::write_files_atomically(o.output, files, other_mode_files(o, true, project.input_files));
   irme::cli::write_report_option(o.report, o.output, o.quiet);
   if (!r.usable) {
     fmt::print(stderr, "design: {}\n", r.message);
@@ -136,7 +149,7 @@ void run_design_command(DesignOptions o) {
   const DesignResult result = run_design(project, ro);
   auto files = design_outputs(project, result);
   files.push_back(irme::cli::provenance_output(project.input_files, design_inputs(o, project)));
-  irme::io::write_files_atomically(o.output, files);
+  irme::io::write_files_atomically(o.output, files, other_mode_files(o, false, project.input_files));
   irme::cli::write_report_option(o.report, o.output, o.quiet);
   if (!result.usable) {
     fmt::print(stderr, "design: stopped: {}\n", result.message);
@@ -179,6 +192,7 @@ const irme::cli::CommandRegistrar registrar(70, [](CLI::App& app) {
       "(lognormal) and writes, besides the outputs of the mean project, reliability.csv (failure\n"
       "probability and 10/50/90 % of PWC and rut per increment), realisations.csv, reliability.svg,\n"
       "bands.svg and summary.json's \"reliability\" object. Same seed, same bytes for any --threads.\n"
+      "A deterministic run into a Monte Carlo run's OUTDIR removes those four files of the old run.\n"
       "  irme design project.json -o out/mc --realisations 60 --seed 7 --threads 2");
   cmd->add_option("project", opts->project, "Design project file (JSON, docs/design-project.md)")->required();
   cmd->add_option("-o,--output", opts->output, "Output directory (created if missing)")->required();

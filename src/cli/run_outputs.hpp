@@ -99,6 +99,22 @@ inline void check_report_option(const std::string& file, const std::vector<std::
                                  "file there;" + hint);
 }
 
+// What a run removes from OUTDIR when it writes (io::write_files_atomically's `obsolete`): the
+// files of `names` (another mode's outputs, which this run does not write) that are not inputs.
+// Only regular files of exactly these names go, in the same commit as the new files.
+inline std::vector<std::filesystem::path> obsolete_outputs(const std::string& outdir, const std::vector<std::string>& names,
+                                                           const std::vector<std::filesystem::path>& inputs) {
+  std::vector<std::filesystem::path> out;
+  for (const auto& name : names) {
+    const auto p = std::filesystem::path(outdir) / name;
+    std::error_code ec;
+    bool input = false;
+    for (const auto& in : inputs) input = input || (std::filesystem::exists(in, ec) && std::filesystem::equivalent(p, in, ec));
+    if (!input) out.emplace_back(name);
+  }
+  return out;
+}
+
 // After the folder is written: the report, if asked for.
 inline void write_report_option(const std::string& file, const std::filesystem::path& outdir, bool quiet = false) {
   if (file.empty()) return;

@@ -1,8 +1,11 @@
 // Output paths of the commands that write a folder (design, simulate, calibrate), as a user gives
 // them: a bad --report is exit 2 before anything runs or is written.
+#include <algorithm>
 #include <filesystem>
 #include <string>
+#include <vector>
 
+#include "irme/design/design.hpp"
 #include "support/cli_fixture.hpp"
 
 namespace {
@@ -55,6 +58,51 @@ TEST_F(OutputsCli, AReportPathInTheWayOfTheOutputsIsRefusedBeforeTheRun) {
   const auto ok = run(design + " -o '" + path("out") + "' --report '" + path("out/report.html") + "'");
   ASSERT_EQ(ok.code, 0) << ok.err;
   EXPECT_NE(slurp(path("out/report.html")).find("distress.csv"), std::string::npos);
+}
+
+// The files of a folder, sorted.
+std::vector<std::string> names_in(const fs::path& dir) {
+  std::vector<std::string> n;
+  for (const auto& e : fs::directory_iterator(dir)) n.push_back(e.path().filename().string());
+  std::sort(n.begin(), n.end());
+  return n;
+}
+
+// A deterministic run into the folder of a Monte Carlo run left the old reliability.csv,
+// realisations.csv, reliability.svg and bands.svg, and `irme report` showed them.
+TEST_F(OutputsCli, ARunRemovesTheOtherModesOutputsFromTheFolder) {
+  const std::vector<std::string> mc = {"bands.svg",       "damage.svg",      "distress.csv",     "distress.svg",
+                                       "moduli.svg",      "periods.csv",     "provenance.json",  "realisations.csv",
+                                       "reliability.csv", "reliability.svg", "summary.json",     "temperatures.svg"};
+  std::vector<std::string> deterministic = irme::design::kDesignOutputFiles;
+  deterministic.push_back("provenance.json");
+  std::sort(deterministic.begin(), deterministic.end());
+  ASSERT_EQ(run("design " + kDesign + " --realisations 2 -q -o '" + path("out") + "'").code, 0);
+  EXPECT_EQ(names_in(path("out")), mc);
+  write("out/notes.txt", "mine\n");  // not an output: stays
+  auto r = run("design " + kDesign + " --realisations 0 -q -o '" + path("out") + "' --report '" + path("r.html") + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<std::string> expected = deterministic;
+  expected.push_back("notes.txt");
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(names_in(path("out")), expected);
+  EXPECT_EQ(slurp(path("r.html")).find("reliability.csv"), std::string::npos);
+  // And back: the Monte Carlo run writes every file of the deterministic one.
+  ASSERT_EQ(run("design " + kDesign + " --realisations 2 -q -o '" + path("out") + "'").code, 0);
+  expected = mc;
+  expected.push_back("notes.txt");
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(names_in(path("out")), expected);
+  // Never an input: a file of one of those names that the project reads stays.
+  auto doc = nlohmann::json::parse(slurp(std::string(IRME_TEST_DATA_DIR) + "/design-mc/project.json"));
+  doc["layers"][0]["material"] = std::string(IRME_TEST_DATA_DIR) + "/design-mc/asphalt.json";
+  write("out/realisations.csv", doc["traffic"].dump());
+  doc["traffic"] = path("out/realisations.csv");
+  write("p.json", doc.dump());
+  r = run("design '" + path("p.json") + "' --set /time/design_life_years=1 --realisations 0 -q -o '" + path("out") + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(path("out/realisations.csv")));
+  EXPECT_FALSE(fs::exists(path("out/reliability.csv")));
 }
 
 }  // namespace

@@ -266,5 +266,28 @@ TEST(HostileInput, SignalsLeaveTheCompleteOldOrTheCompleteNewSet) {
   for (const auto& n : set) EXPECT_EQ(slurp(s.dir / n), "new2\n") << n;
 }
 
+// A set that replaces an earlier run's set of another mode removes the earlier run's files it does
+// not write (a Monte Carlo run's reliability.csv stayed beside a later deterministic run's
+// outputs): only regular files of those exact names, in the same commit; a link, a directory or a
+// name the set writes stays.
+TEST(HostileInput, ObsoleteFilesOfAnEarlierSetAreRemovedWithTheCommit) {
+  Scratch s;
+  write_files_atomically(s.dir, {{"summary.json", "mc\n"}, {"reliability.csv", "mc\n"}, {"bands.svg", "mc\n"}});
+  std::ofstream(s.dir / "target.txt") << "kept\n";
+  fs::create_symlink(s.dir / "target.txt", s.dir / "realisations.csv");
+  fs::create_directory(s.dir / "reliability.svg");
+  write_files_atomically(s.dir, {{"summary.json", "det\n"}},
+                         {"reliability.csv", "bands.svg", "realisations.csv", "reliability.svg", "summary.json", "absent.csv"});
+  EXPECT_EQ(s.names(), (std::vector<std::string>{"realisations.csv", "reliability.svg", "summary.json", "target.txt"}));
+  EXPECT_EQ(slurp(s.dir / "summary.json"), "det\n");
+  EXPECT_EQ(slurp(s.dir / "target.txt"), "kept\n");
+  // A failed set removes nothing: the old files stay with the old set.
+  write_files_atomically(s.dir, {{"summary.json", "mc\n"}, {"reliability.csv", "mc\n"}});
+  EXPECT_THROW(write_files_atomically(s.dir, {{"summary.json", "x\n"}, {"reliability.svg", "x\n"}}, {"reliability.csv"}),
+               InputError);
+  EXPECT_EQ(slurp(s.dir / "reliability.csv"), "mc\n");
+  EXPECT_EQ(slurp(s.dir / "summary.json"), "mc\n");
+}
+
 }  // namespace
 }  // namespace irme::io

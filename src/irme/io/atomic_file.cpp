@@ -208,9 +208,11 @@ void sync_directory(const fs::path& dir) {
   }
 }
 
-// Renames every staged file into place; SIGINT/SIGTERM/SIGHUP wait until the last one is done.
-// With a non-empty `marker_text`, the marker file is written first and removed after the last rename.
-void commit(std::vector<Staged>& staged, const fs::path& marker, const std::string& marker_text) {
+// Renames every staged file into place, then removes the `obsolete` files (those that are regular
+// files: never a link, a directory or anything else); SIGINT/SIGTERM/SIGHUP wait until the last
+// one is done. With a non-empty `marker_text`, the marker file is written first and removed after.
+void commit(std::vector<Staged>& staged, const fs::path& marker, const std::string& marker_text,
+            const std::vector<fs::path>& obsolete = {}) {
   if (detail::after_staging_hook) detail::after_staging_hook();
   g_committing = 1;
   std::atomic_signal_fence(std::memory_order_seq_cst);
@@ -242,6 +244,10 @@ void commit(std::vector<Staged>& staged, const fs::path& marker, const std::stri
   }
   for (std::size_t i = failed; i < staged.size(); ++i) discard(staged[i]);
   if (failed == staged.size()) {
+    for (const auto& o : obsolete) {
+      struct stat st {};
+      if (::lstat(o.c_str(), &st) == 0 && S_ISREG(st.st_mode)) (void)::unlink(o.c_str());
+    }
     for (const auto& s : staged) sync_directory(s.target.parent_path());
     if (!marker_text.empty()) ::unlink(marker.c_str());
   }
@@ -286,7 +292,8 @@ void write_output(const fs::path& path, std::string_view content) {
   }
 }
 
-void write_files_atomically(const fs::path& directory, const std::vector<OutputFile>& files) {
+void write_files_atomically(const fs::path& directory, const std::vector<OutputFile>& files,
+                            const std::vector<fs::path>& obsolete) {
   std::vector<fs::path> targets;
   for (const auto& f : files) targets.push_back(resolve_target(directory / f.name));
   std::vector<Staged> staged;
@@ -298,11 +305,21 @@ void write_files_atomically(const fs::path& directory, const std::vector<OutputF
   }
   const fs::path marker = directory.empty() ? fs::path() : directory / kIncompleteMarker;
   std::string list;
-  if (files.size() > 1 && !marker.empty()) {
+  std::vector<fs::path> remove;
+  for (const auto& o : obsolete) {
+    bool written = false;
+    for (const auto& f : files) written = written || f.name == o;
+    if (!written) remove.push_back(directory / o);
+  }
+  if ((files.size() > 1 || !remove.empty()) && !marker.empty()) {
     list = "irme was replacing these files; if this marker remains, the set is a mix of old and new:\n";
     for (const auto& f : files) list += f.name.string() + "\n";
+    if (!remove.empty()) {
+      list += "and removing these files of an earlier run:\n";
+      for (const auto& o : remove) list += o.filename().string() + "\n";
+    }
   }
-  commit(staged, marker, list);
+  commit(staged, marker, list, remove);
 }
 
 void ensure_not_input(const fs::path& output, const std::vector<fs::path>& inputs) {

@@ -47,12 +47,18 @@ void check_output_target(const std::filesystem::path& path);
 // written to a temporary name, then all are renamed into place with SIGINT/SIGTERM/SIGHUP held
 // back. If the process is killed (SIGKILL, power loss) during the renames, the marker file
 // `<directory>/.irme-incomplete` remains and lists the set; the next write of the set removes it.
+// `obsolete` names files (relative to the directory) of an earlier run that the new set replaces
+// without writing them (a Monte Carlo run's reliability.csv when a deterministic run follows):
+// after the last rename, in the same held-back commit (and listed in the marker), each that is a
+// regular file is removed; a link, a directory or anything else of that name is left alone, and
+// so is a name the set writes. The caller keeps inputs out of the list.
 struct OutputFile {
   std::filesystem::path name;  // relative to the directory
   std::string content;
 };
 void write_files_atomically(const std::filesystem::path& directory,
-                            const std::vector<OutputFile>& files);
+                            const std::vector<OutputFile>& files,
+                            const std::vector<std::filesystem::path>& obsolete = {});
 
 // Name of the commit marker (see write_files_atomically).
 inline constexpr const char* kIncompleteMarker = ".irme-incomplete";
