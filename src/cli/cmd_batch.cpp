@@ -69,7 +69,7 @@ const irme::cli::CommandRegistrar registrar(57, [](CLI::App& app) {
       "  irme batch examples/design-grid/manifest.csv -o out/grid --resume\n"
       "  mpirun -n 4 irme batch examples/design-grid/manifest.csv -o out/grid");
   cmd->add_option("manifest", opts->manifest, "Manifest (CSV: id,project[,set][,realisations])")->required();
-  cmd->add_option("-o,--output", opts->output, "Output folder (created if missing)")->required();
+  cmd->add_option("-o,--output", opts->output, "Output folder (created if missing)")->required()->check(irme::cli::kOutputPath);
   cmd->add_option("--threads", opts->threads, "Rows run at once (default 1; 0 = all cores); results do not depend on it");
   cmd->add_flag("--resume", opts->resume, "Finish an interrupted batch in OUTDIR (same manifest): only the rows not done");
   cmd->add_flag("-q,--quiet", opts->quiet, "No messages on stderr");

@@ -110,7 +110,7 @@ const irme::cli::CommandRegistrar registrar(60, [](CLI::App& app) {
       "       --parameter /layers/4/E0 --set /layers/4/E0=70e6");
   cmd->add_option("project", opts->project, "Project file (JSON, docs/project-file.md)")->required();
   cmd->add_option("--measured", opts->measured, "Measured deflections (CSV)")->required();
-  cmd->add_option("-o,--output", opts->output, "Output directory (created if missing)")->required();
+  cmd->add_option("-o,--output", opts->output, "Output directory (created if missing)")->required()->check(irme::cli::kOutputPath);
   cmd->add_option("--parameter", opts->parameters,
                   "JSON pointer of a real-valued project value to fit (repeatable; default /shift_factor; "
                   "docs/calibration.md lists the values that can be fitted)")

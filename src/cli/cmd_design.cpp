@@ -195,7 +195,7 @@ const irme::cli::CommandRegistrar registrar(70, [](CLI::App& app) {
       "A deterministic run into a Monte Carlo run's OUTDIR removes those four files of the old run.\n"
       "  irme design project.json -o out/mc --realisations 60 --seed 7 --threads 2");
   cmd->add_option("project", opts->project, "Design project file (JSON, docs/design-project.md)")->required();
-  cmd->add_option("-o,--output", opts->output, "Output directory (created if missing)")->required();
+  cmd->add_option("-o,--output", opts->output, "Output directory (created if missing)")->required()->check(irme::cli::kOutputPath);
   cmd->add_option("--set", opts->sets,
                   "Override a project value: /json/pointer=value (value parsed as JSON, else a string); repeatable")
       ->expected(1)

@@ -150,7 +150,7 @@ const irme::cli::CommandRegistrar registrar(30, [](CLI::App& app) {
                   "Stop when E/Ei reaches this ratio, in (0, 1), or a percentage (\"20 %\") (default 0.2)");
   cmd->add_option("--points-per-decade", opts->points_per_decade,
                   "Rows per decade of cycles, integer 1-1000 (default 20)");
-  cmd->add_option("-o,--output", opts->output, "Output CSV file (\"-\": standard output)")->required();
+  cmd->add_option("-o,--output", opts->output, "Output CSV file (\"-\": standard output)")->required()->check(irme::cli::kOutputPath);
   cmd->callback([opts] { run_fatigue_test(*opts); });
 });
 

@@ -215,8 +215,8 @@ void run_fatigue(const FatigueCliOptions& o) {
 
 void add_common(CLI::App* cmd, CommonOptions& o, const std::string& input_help) {
   cmd->add_option("input", o.input, input_help)->required();
-  cmd->add_option("-o,--output", o.output, "Material file to write (JSON, docs/materials.md; \"-\": standard output)")->required();
-  cmd->add_option("--plot", o.plot, "Also write the fit plot (SVG) to this file");
+  cmd->add_option("-o,--output", o.output, "Material file to write (JSON, docs/materials.md; \"-\": standard output)")->required()->check(irme::cli::kOutputPath);
+  cmd->add_option("--plot", o.plot, "Also write the fit plot (SVG) to this file")->check(irme::cli::kOutputPath);
   cmd->add_option("--column", o.columns,
                   "NAME=HEADER: read canonical column NAME (e.g. modulus_Pa, frequency_Hz) from header HEADER; "
                   "repeatable")

@@ -28,7 +28,7 @@ const irme::cli::CommandRegistrar registrar(90, [](CLI::App& app) {
       "  irme simulate examples/hvs-section/project.json -o out/hvs\n"
       "  irme report out/hvs -o out/hvs/report.html");
   cmd->add_option("outdir", opts->folder, "Output folder of irme simulate, calibrate or design")->required();
-  cmd->add_option("-o,--output", opts->output, "HTML file to write")->required();
+  cmd->add_option("-o,--output", opts->output, "HTML file to write")->required()->check(irme::cli::kOutputPath);
   cmd->callback([opts] {
     irme::report::write_html_report(opts->folder, opts->output);
     fmt::print(stderr, "wrote {}\n", opts->output);

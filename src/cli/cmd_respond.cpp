@@ -58,7 +58,7 @@ const irme::cli::CommandRegistrar registrar(10, [](CLI::App& app) {
       "Example:\n"
       "  irme respond section.json -o responses.csv --format csv");
   cmd->add_option("input", opts->input, "Input file (JSON)")->required();
-  cmd->add_option("-o,--output", opts->output, "Output file (default, or \"-\": standard output)");
+  cmd->add_option("-o,--output", opts->output, "Output file (default, or \"-\": standard output)")->check(irme::cli::kOutputPath);
   cmd->add_option("--format", opts->format, "Output format: json (default) or csv");
   cmd->callback([opts] { run_respond(*opts); });
 });

@@ -82,7 +82,7 @@ const irme::cli::CommandRegistrar registrar(50, [](CLI::App& app) {
       "  irme simulate examples/hvs-section/project.json -o out/hvs\n"
       "  irme simulate examples/hvs-section/project.json -o out/phi2 --set /shift_factor=2");
   cmd->add_option("project", opts->project, "Project file (JSON, docs/project-file.md)")->required();
-  cmd->add_option("-o,--output", opts->output, "Output directory (created if missing)")->required();
+  cmd->add_option("-o,--output", opts->output, "Output directory (created if missing)")->required()->check(irme::cli::kOutputPath);
   cmd->add_option("--set", opts->sets,
                   "Override a project value: /json/pointer=value (value parsed as JSON, else a string); repeatable")
       ->expected(1)

@@ -194,7 +194,7 @@ const irme::cli::CommandRegistrar registrar(60, [](CLI::App& app) {
       "  irme temperatures examples/climate-sacramento/project.json -o temps.csv --plot temps.svg\n"
       "  irme temperatures project.json -o t.csv --depths \"0,21 mm,0.105\" --years 3 --set /climate/absorptivity=0.9");
   cmd->add_option("project", opts->project, "Project file (JSON with layers and climate; docs/climate.md)")->required();
-  cmd->add_option("-o,--output", opts->output, "Output CSV file")->required();
+  cmd->add_option("-o,--output", opts->output, "Output CSV file")->required()->check(irme::cli::kOutputPath);
   cmd->add_option("--depths", opts->depths,
                   "Comma-separated depths, lengths with optional units (\"0,21 mm,0.05\"); default: the surface, one "
                   "third of each asphalt layer and every layer boundary");
@@ -203,7 +203,7 @@ const irme::cli::CommandRegistrar registrar(60, [](CLI::App& app) {
                   "Override a project value: /json/pointer=value (value parsed as JSON, else a string); repeatable")
       ->expected(1)
       ->take_all();
-  cmd->add_option("--plot", opts->plot, "Also write an SVG plot");
+  cmd->add_option("--plot", opts->plot, "Also write an SVG plot")->check(irme::cli::kOutputPath);
   cmd->add_flag("-q,--quiet", opts->quiet, "No summary line on stderr");
   cmd->callback([opts] {
     try {

@@ -37,6 +37,15 @@ inline int& exit_code() {
 }
 inline void set_exit_code(int code) { exit_code() = code; }
 
+// The check of every option that names a file or folder to write (-o, --report, --plot): an
+// empty name is refused (`-o ""` wrote a design's files into the current folder), exit 2 with
+// "error: --output: an empty file name; ...". Attach it with ->check(kOutputPath).
+inline const CLI::Validator kOutputPath(
+    [](std::string& name) {
+      return name.empty() ? std::string("an empty file name; give the file or folder to write") : std::string();
+    },
+    "PATH", "output path");
+
 // The command line as given (argv), for provenance.json; set by main().
 inline std::vector<std::string>& command_line() {
   static std::vector<std::string> args;

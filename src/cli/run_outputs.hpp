@@ -31,7 +31,8 @@ inline io::OutputFile provenance_output(const std::vector<std::filesystem::path>
 // --report FILE on a command.
 inline void add_report_option(CLI::App* cmd, std::string& file) {
   cmd->add_option("--report", file,
-                  "Also write a one-file HTML report of the output folder (as `irme report OUTDIR -o FILE`)");
+                  "Also write a one-file HTML report of the output folder (as `irme report OUTDIR -o FILE`)")
+      ->check(kOutputPath);
 }
 
 namespace detail {

@@ -16,6 +16,14 @@ using irme::test::slurp;
 const std::string kDesign = "'" + std::string(IRME_TEST_DATA_DIR) + "/design-mc/project.json' --set /time/design_life_years=1";
 const std::string kShort = "'" + std::string(IRME_SOURCE_DIR) + "/tests/simulate/data/short-project.json'";
 
+// The files of a folder, sorted.
+std::vector<std::string> names_in(const fs::path& dir) {
+  std::vector<std::string> n;
+  for (const auto& e : fs::directory_iterator(dir)) n.push_back(e.path().filename().string());
+  std::sort(n.begin(), n.end());
+  return n;
+}
+
 class OutputsCli : public irme::test::CliTest {
  protected:
   // `irme <command> -o out --report <report>` is refused naming --report, with nothing written.
@@ -60,13 +68,33 @@ TEST_F(OutputsCli, AReportPathInTheWayOfTheOutputsIsRefusedBeforeTheRun) {
   EXPECT_NE(slurp(path("out/report.html")).find("distress.csv"), std::string::npos);
 }
 
-// The files of a folder, sorted.
-std::vector<std::string> names_in(const fs::path& dir) {
-  std::vector<std::string> n;
-  for (const auto& e : fs::directory_iterator(dir)) n.push_back(e.path().filename().string());
-  std::sort(n.begin(), n.end());
-  return n;
+// `-o ""` wrote a design's files into the current folder: every option naming a file or folder
+// to write refuses an empty name (one check, cli::kOutputPath).
+TEST_F(OutputsCli, AnEmptyOutputPathIsRefused) {
+  const std::string top = "'" + std::string(IRME_SOURCE_DIR) + "/data/materials/hvs-top-lift.json'";
+  const std::string lab = "'" + std::string(IRME_SOURCE_DIR) + "/tests/data/lab/top-lift/frequency_sweep.csv'";
+  const std::string climate = "'" + std::string(IRME_SOURCE_DIR) + "/examples/climate-sacramento/project.json'";
+  for (const auto& [command, option] : std::vector<std::pair<std::string, std::string>>{
+           {"design " + kDesign + " --realisations 0 -q -o ''", "--output"},
+           {"design " + kDesign + " --realisations 0 -q -o '" + path("d") + "' --report ''", "--report"},
+           {"simulate " + kShort + " -q -o ''", "--output"},
+           {"calibrate " + kShort + " --measured m.csv -o ''", "--output"},
+           {"batch m.csv -o ''", "--output"},
+           {"respond x.json -o ''", "--output"},
+           {"fatigue-test " + top + " --temperature 20 --frequency 10 --strain 400 -o ''", "--output"},
+           {"fit master-curve " + lab + " -o ''", "--output"},
+           {"fit master-curve " + lab + " -o '" + path("m.json") + "' --plot ''", "--plot"},
+           {"temperatures " + climate + " -o ''", "--output"},
+           {"temperatures " + climate + " -o '" + path("t.csv") + "' --plot ''", "--plot"},
+           {"report '" + path("d") + "' -o ''", "--output"}}) {
+    const auto r = run(command);
+    EXPECT_EQ(r.code, 2) << command << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("error: " + option + ": an empty file name; give the file or folder to write", 0), 0u)
+        << command << ": " << r.err;
+  }
+  EXPECT_TRUE(names_in(dir_).size() <= 2u);  // .stdout, .stderr: nothing else written
 }
+
 
 // A deterministic run into the folder of a Monte Carlo run left the old reliability.csv,
 // realisations.csv, reliability.svg and bands.svg, and `irme report` showed them.
