@@ -70,6 +70,17 @@ TEST(ProjectRobustness, SetBeyondTheEndOfAnArrayIsRefused) {
             "--set: cannot set \"/layers/-/E0\": /layers is an array of 5 elements; name one of 0..4 or append "
             "with \"-\" at the end");
   EXPECT_EQ(doc.at("layers").size(), 5u);
+  // Through a string (a design's "traffic": "traffic.json"), a number or a boolean: nlohmann's
+  // "[json.exception.out_of_range.404] unresolved reference token" before.
+  json design = {{"traffic", "traffic.json"}, {"shift_factor", 3}};
+  EXPECT_EQ(message_of([&] { apply_overrides(design, {"/traffic/volume/first_year_daily_trucks=5"}); }),
+            "--set: cannot set \"/traffic/volume/first_year_daily_trucks\": /traffic is the string \"traffic.json\", not an "
+            "object, so it has no \"volume\" (if it names a file, --set cannot reach into that file: set the whole value, "
+            "or edit the file)");
+  EXPECT_EQ(message_of([&] { apply_overrides(design, {"/shift_factor/x=1"}); }),
+            "--set: cannot set \"/shift_factor/x\": /shift_factor is the value 3, not an object, so it has no \"x\"");
+  apply_overrides(design, {"/traffic={\"volume\": {}}", "/traffic/volume/first_year_daily_trucks=5"});
+  EXPECT_EQ(design.at("traffic").at("volume").at("first_year_daily_trucks"), 5);
   apply_overrides(doc, {"/layers/4/E0=8e7", "/measurements/depths/-=\"1 m\"", "/simulation/increments_per_hour=2"});
   EXPECT_EQ(doc.at("layers").at(4).at("E0"), 8e7);
   EXPECT_EQ(doc.at("measurements").at("depths").back(), "1 m");

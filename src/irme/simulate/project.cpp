@@ -434,6 +434,17 @@ void apply_overrides(json& document, const std::vector<std::string>& assignments
           node = &(*node)[std::stoul(token)];
         } else if (node->is_object() && node->contains(token)) {
           node = &(*node)[token];
+        } else if (!node->is_object() && !node->is_null()) {
+          // A number, string or boolean has no members: "/traffic/volume/x" where "traffic" is a
+          // file name was nlohmann's "[json.exception.out_of_range.404] unresolved reference token".
+          std::string shown = node->dump();
+          if (shown.size() > 60) shown = shown.substr(0, 57) + "...";
+          throw InputError("--set", fmt::format("cannot set \"{}\": {} is {} {}, not an object, so it has no \"{}\"{}", pointer,
+                                                walked.empty() ? "/" : walked, node->is_string() ? "the string" : "the value",
+                                                shown, token,
+                                                node->is_string() ? " (if it names a file, --set cannot reach into that "
+                                                                    "file: set the whole value, or edit the file)"
+                                                                  : ""));
         } else {
           // A new key (nlohmann creates it, and the objects below it), or an error reported
           // below. Where nlohmann would create an ARRAY (a number or "-" below a missing or

@@ -144,7 +144,9 @@ TemperatureSpec parse_temperature(const json& value, const std::string& where, c
                                   std::vector<std::filesystem::path>& inputs);
 
 // Applies "--set" overrides: each "/json/pointer=value"; the value is parsed as JSON, or taken
-// as a string if it is not valid JSON. Throws InputError("--set", ...) for a malformed item.
+// as a string if it is not valid JSON. Throws InputError("--set", ...) for a malformed item, an
+// array index beyond the end, or a pointer through a number, string or boolean ("/traffic/volume/x"
+// where "traffic" is a file name: --set cannot reach into the file).
 void apply_overrides(json& document, const std::vector<std::string>& assignments);
 
 // Parses a project document. `directory` resolves relative file names. Throws InputError.
