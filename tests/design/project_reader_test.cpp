@@ -83,4 +83,28 @@ TEST(DesignProjectReader, MultiplicativeFactorsAreWithinTwoOrdersOfMagnitude) {
   EXPECT_EQ(error_of(d), "no error");
 }
 
+// 9999-12-31 wrote 5-digit years into distress.csv (start + 20 years): the start year is 1900 ..
+// 2200, so that start + life (at most 100 years) keeps 4 digits.
+TEST(DesignProjectReader, TheStartDateIsInTheYears1900To2200) {
+  json d = doc();
+  for (const char* bad : {"9999-12-31", "2201-01-01", "1899-12-31", "0000-03-01"}) {
+    d["time"]["start_date"] = bad;
+    EXPECT_EQ(error_of(d), std::string("/time/start_date: must be a date in the years 1900 to 2200 (the design life, at most "
+                                       "100 years, then ends with a 4-digit year), got \"") +
+                               bad + "\"");
+  }
+  for (const char* good : {"1900-01-01", "2200-12-31"}) {
+    d["time"]["start_date"] = good;
+    EXPECT_EQ(error_of(d), "no error") << good;
+  }
+}
+
+// The aging block's fixed driving temperature: at most 100 C like every pavement temperature.
+TEST(DesignProjectReader, AFixedAgingTemperatureIsAPavementTemperature) {
+  json d = doc();
+  d["distress"]["aging"] = {{"model", "mepdg_global"}, {"driving_temperature", 200}};
+  EXPECT_EQ(error_of(d), "/distress/aging/driving_temperature: must be at most 100 C (a pavement temperature, between -100 C "
+                         "and 100 C), got 200 C");
+}
+
 }  // namespace

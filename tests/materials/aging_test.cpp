@@ -194,6 +194,17 @@ TEST(AgingReader, ReadsFormsAndRefusesBadInput) {
   EXPECT_EQ(where(R"({"hardening_code": 3})"), "/layers/0/aging/hardening_code");
   EXPECT_EQ(where(R"({"driving_temperature": "-30 C"})"), "/layers/0/aging/driving_temperature");
   EXPECT_EQ(where(R"({"constants": {"a0_base": 1}})"), "/layers/0/aging/constants/a0_per_code");
+  // At most 100 C like every other pavement temperature (200 C was accepted).
+  EXPECT_EQ(where(R"({"driving_temperature": 100})"), "no error");
+  try {
+    read_aging(json::parse(R"({"driving_temperature": "200 C"})"), "/layers/0/aging");
+    ADD_FAILURE() << "200 C accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "/layers/0/aging/driving_temperature: must be at most 100 C (a pavement temperature, between -100 C and "
+              "100 C), got 200 C");
+  }
+  EXPECT_EQ(where(R"({"driving_temperature": "250 F"})"), "/layers/0/aging/driving_temperature");
 }
 
 TEST(AgingReader, ShippedConstantsFileEqualsTheBuiltInDefaults) {

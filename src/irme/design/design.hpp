@@ -82,6 +82,11 @@ struct Period {
   int hours = 4;
 };
 
+// The years a design's start_date may have: with a life of at most 100 years every date of the
+// run (distress.csv, summary.json) keeps 4 digits.
+inline constexpr int kFirstStartYear = 1900;
+inline constexpr int kLastStartYear = 2200;
+
 struct Time {
   Date start;
   double design_life_years = 20.0;  // years of 365 days

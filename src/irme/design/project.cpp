@@ -111,6 +111,12 @@ Time parse_time(const json& v, const std::string& where) {
     const std::string w = child_pointer(where, "start_date");
     if (!v.contains("start_date")) throw InputError(w, "missing required field");
     t.start = parse_date(io::string_field(v, "start_date", where), w);
+    // 9999-12-31 wrote 5-digit years into distress.csv; with at most 100 years of life a start
+    // in this range keeps every date of the run at 4 digits.
+    if (t.start.year < kFirstStartYear || t.start.year > kLastStartYear)
+      throw InputError(w, fmt::format("must be a date in the years {} to {} (the design life, at most 100 years, then ends "
+                                      "with a 4-digit year), got \"{}\"",
+                                      kFirstStartYear, kLastStartYear, format_date(t.start)));
   }
   t.design_life_years = io::number(v, "design_life_years", where);
   if (!(t.design_life_years > 0.0) || t.design_life_years > 100.0)

@@ -4,7 +4,11 @@
 #include <numeric>
 #include <stdexcept>
 
+#include <fmt/core.h>
+
 #include "irme/core/error.hpp"
+#include "irme/core/ranges.hpp"
+#include "irme/io/csv.hpp"
 #include "irme/io/json_input.hpp"
 #include "irme/materials/detail/model_constants.hpp"
 
@@ -189,6 +193,11 @@ AgingParameters read_aging(const json& value, const std::string& where, const st
         throw InputError(dw, "expected \"layer_mean\", \"air_mean\" or a temperature, got " + d.dump());
       if (!(fahrenheit_from_celsius(T) > 0.0)) {
         throw InputError(dw, "must be above -17.78 C (0 F; the GAS takes log10 of MAAT in F), got " + num(T) + " C");
+      }
+      // The upper end of every pavement temperature (core/ranges.hpp): 200 C was accepted.
+      if (!(T <= kPavementTemperatureRange_C.max)) {
+        throw InputError(dw, fmt::format("must be at most {} C (a pavement temperature, {}), got {} C",
+                                         kPavementTemperatureRange_C.max, kPavementTemperatureRange_C.text, io::format_number(T)));
       }
       p.driving = AgingDrivingTemperature::fixed;
       p.driving_temperature_C = T;

@@ -187,6 +187,7 @@ double mean_temperature_C(std::span<const double> temperatures_C);
 //     "average", "fair", "poor"), "driving_temperature": "layer_mean" | "air_mean" | "17 C",
 //     "factor_frequency": "10 Hz", "constants": {...} | "path/to/constants.json"}
 // Strict (unknown keys are InputErrors naming the pointer). `base_dir` resolves a constants path.
+// A fixed driving temperature must be above -17.78 C (0 F) and at most 100 C.
 AgingParameters read_aging(const nlohmann::json& value, const std::string& where,
                            const std::filesystem::path& base_dir = {});
 // A GAS constants object ({"source": "...", "generation": "...", "constants": {...}} file form or the bare
