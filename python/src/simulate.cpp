@@ -218,7 +218,9 @@ void bind_simulate(py::module_& m) {
           if (!rp.variability)
             throw InputError("/variability", "a Monte Carlo run needs the project's \"variability\" block (nothing would vary; docs/reliability.md)");
           reliability::MonteCarloOptions mo;
-          mo.realisations = realisations >= 0 ? realisations : rp.variability->realisations;
+          // The block's range (0 .. 10^7), as for --realisations (reliability::read_realisations).
+          mo.realisations =
+              realisations >= 0 ? reliability::read_realisations(realisations, "realisations") : rp.variability->realisations;
           mo.seed = seed >= 0 ? static_cast<std::uint64_t>(seed) : rp.variability->seed;
           mo.threads = threads;
           reliability::MonteCarloResult r;

@@ -96,5 +96,8 @@ def test_reliability_threads_and_defaults():
     assert a.seed == 5 and a.realisations == 6 and a.files == b.files  # the block's seed and count; any thread count
     with pytest.raises(ValueError, match="realisations"):
         irme.reliability(MC_PROJECT, set=MC_SETS, realisations=-2)
+    # the variability block's range, as for irme design --realisations (2e7 was accepted)
+    with pytest.raises(ValueError, match="realisations: must be 0 .deterministic. or a positive number up to 10000000, got 20000000"):
+        irme.reliability(MC_PROJECT, set=MC_SETS, realisations=20000000)
     with pytest.raises(ValueError, match="variability"):
         irme.reliability(PROJECT, set=SHORT)
