@@ -1,4 +1,5 @@
 // irme design — a pavement's whole life under mixed traffic and climate (docs/design-simulation.md).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -16,6 +17,7 @@
 #include "irme/design/design.hpp"
 #include "irme/io/atomic_file.hpp"
 #include "irme/reliability/monte_carlo.hpp"
+#include "irme/reliability/outputs.hpp"
 
 namespace {
 
@@ -27,6 +29,9 @@ struct DesignOptions {
   bool progress = false;
   bool exact = false;
   std::string report;
+  // --realisations and --seed as given, read by the variability block's rules (one rule:
+  // reliability::realisations_from_text, seed_from_text) into the two below.
+  std::optional<std::string> realisations_text, seed_text;
   std::optional<int> realisations;  // Monte Carlo (docs/reliability.md)
   std::optional<std::uint64_t> seed;
   unsigned threads = 0;
@@ -44,16 +49,36 @@ nlohmann::ordered_json design_inputs(const DesignOptions& o, const irme::design:
   return inputs;
 }
 
+// The files a run writes into OUTDIR: the design's, a Monte Carlo run's reliability files, and
+// provenance.json.
+std::vector<std::string> output_names(bool monte_carlo) {
+  std::vector<std::string> names = irme::design::kDesignOutputFiles;
+  if (monte_carlo)
+    names.insert(names.end(), irme::reliability::kReliabilityOutputFiles.begin(), irme::reliability::kReliabilityOutputFiles.end());
+  names.push_back("provenance.json");
+  return names;
+}
+
+// The other mode's files that a run of this mode does not write: removed from OUTDIR with the
+// write (unless inputs), so that a deterministic run into the folder of a Monte Carlo run leaves
+// no reliability.csv of the old run for `irme report` to show.
+std::vector<std::filesystem::path> other_mode_files(const DesignOptions& o, bool monte_carlo,
+                                                    const std::vector<std::filesystem::path>& inputs) {
+  const auto mine = output_names(monte_carlo);
+  std::vector<std::string> other;
+  for (const auto& name : output_names(!monte_carlo))
+    if (std::find(mine.begin(), mine.end(), name) == mine.end()) other.push_back(name);
+  return irme::cli::obsolete_outputs(o.output, other, inputs);
+}
+
 // Monte Carlo: N realisations of the project's variability block (docs/reliability.md).
 void run_monte_carlo_command(const DesignOptions& o, const irme::reliability::ReliabilityProject& rp, int n) {
   using namespace irme::reliability;
   const auto t0 = std::chrono::steady_clock::now();
   const auto& project = rp.design;
-  for (const char* name : {"distress.csv", "periods.csv", "summary.json", "distress.svg", "moduli.svg", "damage.svg",
-                           "temperatures.svg", "reliability.csv", "realisations.csv", "reliability.svg", "bands.svg",
-                           "provenance.json"})
-    irme::io::ensure_not_input(std::filesystem::path(o.output) / name, project.input_files);
-  irme::cli::check_report_option(o.report, project.input_files);
+  const auto names = output_names(true);
+  irme::cli::check_output_folder(o.output, names, project.input_files, "design");
+  irme::cli::check_report_option(o.report, project.input_files, o.output, names);
   MonteCarloOptions mo;
   mo.realisations = n;
   mo.seed = o.seed.value_or(rp.variability->seed);
@@ -72,7 +97,7 @@ void run_monte_carlo_command(const DesignOptions& o, const irme::reliability::Re
   const MonteCarloResult r = run_monte_carlo(project, *rp.variability, mo);
   auto files = monte_carlo_outputs(project, r);
   files.push_back(irme::cli::provenance_output(project.input_files, design_inputs(o, project)));
-  irme::io::write_files_atomically(o.output, files);
+  irme::io::write_files_atomically(o.output, files, other_mode_files(o, true, project.input_files));
   irme::cli::write_report_option(o.report, o.output, o.quiet);
   if (!r.usable) {
     fmt::print(stderr, "design: {}\n", r.message);
@@ -90,9 +115,11 @@ void run_monte_carlo_command(const DesignOptions& o, const irme::reliability::Re
   }
 }
 
-void run_design_command(const DesignOptions& o) {
+void run_design_command(DesignOptions o) {
   using namespace irme::design;
   const auto t0 = std::chrono::steady_clock::now();
+  if (o.realisations_text) o.realisations = irme::reliability::realisations_from_text(*o.realisations_text, "--realisations");
+  if (o.seed_text) o.seed = irme::reliability::seed_from_text(*o.seed_text, "--seed");
   const auto rp = irme::reliability::read_reliability_project(o.project, o.sets);
   const int n = o.realisations ? *o.realisations : rp.variability ? rp.variability->realisations : 0;
   if (n > 0) {
@@ -103,10 +130,9 @@ void run_design_command(const DesignOptions& o) {
     return;
   }
   const DesignProject& project = rp.design;
-  for (const char* name : {"distress.csv", "periods.csv", "summary.json", "distress.svg", "moduli.svg", "damage.svg", "temperatures.svg",
-                           "provenance.json"})
-    irme::io::ensure_not_input(std::filesystem::path(o.output) / name, project.input_files);
-  irme::cli::check_report_option(o.report, project.input_files);
+  const auto names = output_names(false);
+  irme::cli::check_output_folder(o.output, names, project.input_files, "design");
+  irme::cli::check_report_option(o.report, project.input_files, o.output, names);
   DesignRunOptions ro;
   ro.exact = o.exact;
   ro.threads = o.threads;
@@ -123,7 +149,7 @@ void run_design_command(const DesignOptions& o) {
   const DesignResult result = run_design(project, ro);
   auto files = design_outputs(project, result);
   files.push_back(irme::cli::provenance_output(project.input_files, design_inputs(o, project)));
-  irme::io::write_files_atomically(o.output, files);
+  irme::io::write_files_atomically(o.output, files, other_mode_files(o, false, project.input_files));
   irme::cli::write_report_option(o.report, o.output, o.quiet);
   if (!result.usable) {
     fmt::print(stderr, "design: stopped: {}\n", result.message);
@@ -163,13 +189,14 @@ const irme::cli::CommandRegistrar registrar(70, [](CLI::App& app) {
       "  irme design examples/design-sacramento/project.json -o out/sacramento\n"
       "  irme design examples/design-sacramento/project.json -o out/phi2 --set /shift_factor=2\n\n"
       "Monte Carlo (docs/reliability.md): with a \"variability\" block (or --realisations N > 0) the\n"
-      "command runs N realisations with random layer thicknesses (normal, truncated > 0) and moduli\n"
+      "command runs N realisations with random layer thicknesses (normal, truncated to 1 mm .. 100 m) and moduli\n"
       "(lognormal) and writes, besides the outputs of the mean project, reliability.csv (failure\n"
       "probability and 10/50/90 % of PWC and rut per increment), realisations.csv, reliability.svg,\n"
       "bands.svg and summary.json's \"reliability\" object. Same seed, same bytes for any --threads.\n"
+      "A deterministic run into a Monte Carlo run's OUTDIR removes those four files of the old run.\n"
       "  irme design project.json -o out/mc --realisations 60 --seed 7 --threads 2");
   cmd->add_option("project", opts->project, "Design project file (JSON, docs/design-project.md)")->required();
-  cmd->add_option("-o,--output", opts->output, "Output directory (created if missing)")->required();
+  cmd->add_option("-o,--output", opts->output, "Output directory (created if missing)")->required()->check(irme::cli::kOutputPath);
   cmd->add_option("--set", opts->sets,
                   "Override a project value: /json/pointer=value (value parsed as JSON, else a string); repeatable")
       ->expected(1)
@@ -178,11 +205,10 @@ const irme::cli::CommandRegistrar registrar(70, [](CLI::App& app) {
   cmd->add_flag("--progress", opts->progress, "Progress on stderr");
   cmd->add_flag("--exact", opts->exact, "Brute force: one layered solve per distinct tyre load and period (no interpolation)");
   irme::cli::add_report_option(cmd, opts->report);
-  cmd->add_option("--realisations", opts->realisations,
-                  "Monte Carlo realisations of the project's variability block (default: its \"realisations\", 60; "
-                  "0 = the deterministic run)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", opts->seed, "Seed of the random streams (default: the block's \"seed\", 1)");
+  cmd->add_option("--realisations", opts->realisations_text,
+                  "Monte Carlo realisations of the project's variability block, 0 .. 10000000 (default: its \"realisations\", 60; "
+                  "0 = the deterministic run)");
+  cmd->add_option("--seed", opts->seed_text, "Seed of the random streams, 0 .. 2^64 - 1 (default: the block's \"seed\", 1)");
   cmd->add_option("--threads", opts->threads, "Threads (default 0 = all cores): the realisations of a Monte Carlo run, or a deterministic run's reference solves and axle groups; outputs do not depend on it");
   cmd->callback([opts] { run_design_command(*opts); });
 });

@@ -145,6 +145,11 @@ TEST(LayerGrammar, ABadValueGivesTheSamePointerAndMessageInAllThreeFileKinds) {
       {0, "thickness", nullptr, {"/layers/0/thickness", "missing required field"}},
       {0, "thickness", "6 furlongs", {"/layers/0/thickness", "unknown unit 'furlongs' in \"6 furlongs\""}},
       {0, "thickness", "20 kN", {"/layers/0/thickness", "unit 'kN' in \"20 kN\" is not a unit of m"}},
+      // A finite layer is 1 mm .. 100 m thick (1e308 m made a design run allocate without bound,
+      // 0.001 mm leaked the response engine's /points/N pointer).
+      {0, "thickness", 1e308, {"/layers/0/thickness", "must be between 1 mm and 100 m (a pavement layer), got 1e+308 m"}},
+      {1, "thickness", "100.1 m", {"/layers/1/thickness", "must be between 1 mm and 100 m (a pavement layer), got 100.1 m"}},
+      {2, "thickness", "0.001 mm", {"/layers/2/thickness", "must be between 1 mm and 100 m (a pavement layer), got 1e-06 m"}},
       {4, "thickness", "1 m",
        {"/layers/4/thickness",
         "the last layer is the half-space and has no thickness (got \"1 m\"); remove it, or add a layer below it"}},
@@ -158,6 +163,11 @@ TEST(LayerGrammar, ABadValueGivesTheSamePointerAndMessageInAllThreeFileKinds) {
        {"/layers/0/interface_below/shear_spring", "the spring stiffness must be >= 0 (Pa/m), got -1"}},
       {0, "name", "", {"/layers/0/name", "must not be empty"}},
       {0, "name", 3, {"/layers/0/name", "expected a string, got 3"}},
+      // Names label CSV columns: a NUL or a newline went into distress.csv's header.
+      {0, "name", std::string("HMA \0 top", 9),
+       {"/layers/0/name", "must not contain control characters (U+0000-U+001F, U+007F), got \"HMA \\u0000 top\""}},
+      {3, "name", "AS\nB", {"/layers/3/name", "must not contain control characters (U+0000-U+001F, U+007F), got \"AS\\nB\""}},
+      {4, "name", "SG\x7f", {"/layers/4/name", "must not contain control characters (U+0000-U+001F, U+007F), got \"SG\\u007F\""}},
   };
   for (const auto& c : cases) {
     json docs[] = {respond_doc(), hvs_doc(), design_doc()};
@@ -181,13 +191,19 @@ TEST(LayerGrammar, ABadValueGivesTheSamePointerAndMessageInAllThreeFileKinds) {
 // `irme temperatures` reads only the thermal view of the same layers (climate::read_thermal_layers:
 // name, type, thickness, thermal); a bad thickness there gets the message of the other three.
 TEST(LayerGrammar, TheThermalViewOfADesignProjectReportsABadThicknessAsTheDesignReaderDoes) {
-  for (const json& bad : {json(-0.084), json("-84 mm"), json(0), json("6 furlongs")}) {
+  for (const json& bad : {json(-0.084), json("-84 mm"), json(0), json("6 furlongs"), json(1e308), json("0.5 mm")}) {
     json d = design_doc();
     d["layers"][1]["thickness"] = bad;
     const Error thermal = error_of([&] { irme::climate::read_thermal_layers(d["layers"], "/layers"); });
     EXPECT_EQ(thermal, error_of([&] { irme::design::parse_design_project(d, kDesign.parent_path()); })) << bad.dump();
     EXPECT_EQ(thermal.first, "/layers/1/thickness") << bad.dump();
   }
+  json d = design_doc();
+  d["layers"][2]["name"] = "A\nB";
+  const Error thermal = error_of([&] { irme::climate::read_thermal_layers(d["layers"], "/layers"); });
+  EXPECT_EQ(thermal, error_of([&] { irme::design::parse_design_project(d, kDesign.parent_path()); }));
+  EXPECT_EQ(thermal.first, "/layers/2/name");
+
 }
 
 // Where the file kinds differ by design: a name is required in projects (it labels outputs) and

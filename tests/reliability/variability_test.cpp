@@ -1,5 +1,6 @@
 // The variability block reader (strict) and the sampling of realisations against closed forms.
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <string>
 
@@ -49,8 +50,18 @@ TEST(Variability, BadValuesNameTheField) {
   EXPECT_NE(error_of(json::parse(R"({"realisations": -1})")).find("/variability/realisations"), std::string::npos);
   EXPECT_NE(error_of(json::parse(R"({"realisations": 2.5})")).find("/variability/realisations"), std::string::npos);
   EXPECT_NE(error_of(json::parse(R"({"seed": -4})")).find("/variability/seed"), std::string::npos);
-  EXPECT_NE(error_of(json::parse(R"({"layers": {"AC": {"thickness_cov": -0.1}}})")).find("/variability/layers/AC/thickness_cov: must be >= 0"),
+  EXPECT_NE(error_of(json::parse(R"({"layers": {"AC": {"thickness_cov": -0.1}}})")).find("/variability/layers/AC/thickness_cov: must be between 0 and 1"),
             std::string::npos);
+  // Spreads beyond a CoV of 1 or an Sdf of 10 (1e300 made an infinite thickness, whose sublayers a
+  // design run counted without end).
+  EXPECT_NE(error_of(json::parse(R"({"layers": {"AC": {"thickness_cov": 1e300}}})"))
+                .find("/variability/layers/AC/thickness_cov: must be between 0 and 1 (a coefficient of variation, 0.08 = 8 %), got 1e+300"),
+            std::string::npos);
+  EXPECT_NE(error_of(json::parse(R"({"layers": {"AC": {"modulus_sdf": 11}}})")).find("/variability/layers/AC/modulus_sdf: must be between 1 and 10"),
+            std::string::npos);
+  EXPECT_NE(error_of(json::parse(R"({"shift_factor_sdf": 1e9})")).find("/variability/shift_factor_sdf: must be between 1 and 10"),
+            std::string::npos);
+  EXPECT_EQ(error_of(json::parse(R"({"shift_factor_sdf": 10, "layers": {"AC": {"thickness_cov": 1, "modulus_sdf": 10}}})")), "");
   EXPECT_NE(error_of(json::parse(R"({"layers": {"AC": {"modulus_sdf": 0.9}}})")).find("/variability/layers/AC/modulus_sdf"),
             std::string::npos);
   EXPECT_NE(error_of(json::parse(R"({"layers": {"ACC": {"modulus_sdf": 1.1}}})")).find("no layer named \"ACC\""), std::string::npos);
@@ -59,13 +70,46 @@ TEST(Variability, BadValuesNameTheField) {
   EXPECT_NE(error_of(json::parse(R"({"shift_factor_sdf": "big"})")).find("/variability/shift_factor_sdf"), std::string::npos);
 }
 
-// Thickness: N(μ, (CoV·μ)²) truncated to > 0. With CoV = 0.5 the truncation at α = −2 is visible:
+// The block's rules for realisations and seed are also those of the command line's text
+// (--realisations, --seed) and of a batch manifest's column: --seed -1 used to wrap to 2^64 - 1.
+TEST(Variability, CommandLineTextFollowsTheBlocksRules) {
+  EXPECT_EQ(rl::realisations_from_text("60", "--realisations"), 60);
+  EXPECT_EQ(rl::realisations_from_text("0", "--realisations"), 0);
+  EXPECT_EQ(rl::realisations_from_text("10000000", "--realisations"), 10000000);
+  EXPECT_EQ(rl::seed_from_text("0", "--seed"), 0u);
+  EXPECT_EQ(rl::seed_from_text("18446744073709551615", "--seed"), 18446744073709551615u);
+  const auto message = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const irme::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  for (const char* bad : {"-1", "18446744073709551616", "1e23", "99999999999999999999999", "1.5"})
+    EXPECT_EQ(message([&] { rl::seed_from_text(bad, "--seed"); }),
+              std::string("--seed: expected a whole number 0 .. 18446744073709551615, got ") + bad);
+  EXPECT_EQ(message([&] { rl::seed_from_text("seven", "--seed"); }),
+            "--seed: expected a whole number 0 .. 18446744073709551615, got \"seven\"");
+  EXPECT_EQ(message([&] { rl::realisations_from_text("20000000", "--realisations"); }),
+            "--realisations: must be 0 (deterministic) or a positive number up to 10000000, got 20000000");
+  EXPECT_EQ(message([&] { rl::realisations_from_text("-1", "--realisations"); }),
+            "--realisations: must be 0 (deterministic) or a positive number up to 10000000, got -1");
+  EXPECT_EQ(message([&] { rl::realisations_from_text("1e400", "--realisations"); }).rfind("--realisations: ", 0), 0u);
+  // The block itself says the same about the same values.
+  EXPECT_EQ(error_of(json::parse(R"({"seed": -1})")), "/variability/seed: expected a whole number 0 .. 18446744073709551615, got -1");
+  EXPECT_EQ(error_of(json::parse(R"({"realisations": 20000000})")),
+            "/variability/realisations: must be 0 (deterministic) or a positive number up to 10000000, got 20000000");
+}
+
+// Thickness: N(μ, (CoV·μ)²) truncated to a layer's range [1 mm, 100 m] (the upper end is 1000 σ
+// away here). With CoV = 0.5 the truncation at α = (1 mm − μ)/σ ≈ −2 is visible:
 // mean = μ + σ·φ(α)/(1 − Φ(α)), var = σ²[1 + αφ(α)/(1 − Φ(α)) − (φ(α)/(1 − Φ(α)))²].
 TEST(Variability, ThicknessIsATruncatedNormal) {
   for (double cov : {0.1, 0.5, 1.0}) {
     rl::Variability v;
     v.layers = {{cov, 1.0}, {0.0, 1.0}, {0.0, 1.0}};
-    const double mu = 0.1, sd = cov * mu, a = -1.0 / cov;
+    const double mu = 0.1, sd = cov * mu, a = (1e-3 - mu) / sd;
     const double phi = std::exp(-0.5 * a * a) / std::sqrt(2 * std::numbers::pi), Z = 1.0 - rl::normal_cdf(a);
     const double mean = mu + sd * phi / Z, var = sd * sd * (1 + a * phi / Z - (phi / Z) * (phi / Z));
     const int n = 40000;
@@ -79,7 +123,7 @@ TEST(Variability, ThicknessIsATruncatedNormal) {
       ASSERT_EQ(smp.modulus_factor[0], 1.0);
     }
     const double m = s / n, vr = s2 / n - m * m;
-    EXPECT_GT(lo, 0.0);
+    EXPECT_GE(lo, 1e-3);
     EXPECT_NEAR(m, mean, 5 * std::sqrt(var / n)) << cov;
     EXPECT_NEAR(vr, var, 5 * var * std::sqrt(2.0 / n) * (cov >= 1.0 ? 1.5 : 1.0)) << cov;
   }

@@ -125,7 +125,8 @@ std::vector<ThermalLayer> read_thermal_layers(const json& layers, const std::str
          "S_ref", "S_ref_Nmm", "load_exponent", "P_ref", "min_factor", "modulus_factor", "rutting", "seasonal"},
         w);
     ThermalLayer layer;
-    layer.name = v.contains("name") ? io::string_field(v, "name", w) : fmt::format("layer {}", i + 1);
+    layer.name = v.contains("name") ? io::check_label(io::string_field(v, "name", w), child_pointer(w, "name"))
+                                    : fmt::format("layer {}", i + 1);
     std::optional<ThermalProperties> defaults;
     if (v.contains("type")) {
       const std::string type = io::string_field(v, "type", w);
@@ -148,7 +149,7 @@ std::vector<ThermalLayer> read_thermal_layers(const json& layers, const std::str
     if (!last || v.contains("thickness")) {
       const double h = io::quantity(v, "thickness", Dimension::length_m, w);  // throws if missing
       // The message of the layer reader of respond, HVS and design files (materials::read_layer_common).
-      layer.thickness_m = io::positive(h, child_pointer(w, "thickness"));
+      layer.thickness_m = io::layer_thickness(h, child_pointer(w, "thickness"));
     } else
       layer.thickness_m = std::numeric_limits<double>::infinity();
     out.push_back(std::move(layer));

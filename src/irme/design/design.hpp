@@ -60,6 +60,12 @@ int day_of_year(const Date& d);  // 1..365; 29 February counts as 28 February (3
 // ---------------------------------------------------------------------------------------------
 // Project.
 
+// The asphalt layers of a design together (m): the thickest asphalt pavements (airfields,
+// perpetual pavements) are about 0.6 m. The run's work grows with it beyond proportion (rutting
+// sublayers every 50 mm, climate temperatures every 5 mm through the asphalt: 5 m took 20 s,
+// 10 m 160 s, 50 m more than 10 minutes and 2 GB), so the reader refuses more.
+inline constexpr double kMaxAsphaltThickness_m = 2.0;
+
 struct DesignLayer {
   simulate::LayerSpec spec;       // shared with HVS projects (thickness_m, poisson, asphalt, unbound, interface)
   double modulus_factor = 1.0;    // asphalt: multiplies the master-curve modulus (intact and damaged)
@@ -75,6 +81,11 @@ struct Period {
   int start_hour = 13;  // clock hour 0..23
   int hours = 4;
 };
+
+// The years a design's start_date may have: with a life of at most 100 years every date of the
+// run (distress.csv, summary.json) keeps 4 digits.
+inline constexpr int kFirstStartYear = 1900;
+inline constexpr int kLastStartYear = 2200;
 
 struct Time {
   Date start;
@@ -254,6 +265,9 @@ DesignResult run_design(const DesignProject& project, const DesignRunOptions& op
 
 // distress.csv, periods.csv, summary.json, distress.svg, moduli.svg, damage.svg, temperatures.svg.
 std::vector<io::OutputFile> design_outputs(const DesignProject& project, const DesignResult& result);
+// The names of design_outputs()' files, in order (the CLI adds provenance.json).
+inline const std::vector<std::string> kDesignOutputFiles = {"distress.csv", "periods.csv",    "summary.json",    "distress.svg",
+                                                            "moduli.svg",   "damage.svg",     "temperatures.svg"};
 void write_design_outputs(const DesignProject& project, const DesignResult& result, const std::filesystem::path& outdir);
 
 }  // namespace irme::design

@@ -7,6 +7,7 @@
 #include <fmt/core.h>
 
 #include "irme/core/error.hpp"
+#include "irme/core/ranges.hpp"
 #include "irme/design/design.hpp"
 #include "irme/io/csv.hpp"
 #include "irme/io/json_input.hpp"
@@ -35,6 +36,13 @@ int integer_field(const json& object, std::string_view key, const std::string& w
   return static_cast<int>(v);
 }
 
+// A multiplicative factor of the design file (modulus_factor, shift_factor): kDesignFactorRange.
+double design_factor(double value, const std::string& where) {
+  if (!kDesignFactorRange.contains(value))
+    throw InputError(where, std::string("must be ") + kDesignFactorRange.text + ", got " + io::format_number(value));
+  return value;
+}
+
 const std::vector<std::string> kDesignLayerKeys = {"thermal", "modulus_factor", "rutting", "seasonal"};
 
 DesignLayer parse_design_layer(const json& v, const std::string& where, bool last, const std::filesystem::path& dir,
@@ -47,7 +55,7 @@ DesignLayer parse_design_layer(const json& v, const std::string& where, bool las
   if (auto t = v.find("thermal"); t != v.end()) L.thermal = climate::read_thermal(*t, child_pointer(where, "thermal"), defaults);
   if (auto f = optional_number(v, "modulus_factor", where)) {
     if (!asphalt) throw InputError(child_pointer(where, "modulus_factor"), "only asphalt layers take a modulus_factor (unbound layers: E0)");
-    L.modulus_factor = positive(*f, child_pointer(where, "modulus_factor"));
+    L.modulus_factor = design_factor(*f, child_pointer(where, "modulus_factor"));
   }
   if (auto s = v.find("seasonal"); s != v.end()) {
     if (asphalt) throw InputError(child_pointer(where, "seasonal"), "only unbound layers take a seasonal factor");
@@ -60,6 +68,21 @@ DesignLayer parse_design_layer(const json& v, const std::string& where, bool las
     if (!none) L.asphalt_rutting = materials::read_asphalt_rutting(r != v.end() ? *r : json{{"model", "mepdg"}}, rw, dir);
   } else if (r != v.end() && !none) {
     L.unbound_rutting = materials::read_unbound_rutting(*r, rw, last ? materials::UnboundRutKind::subgrade : materials::UnboundRutKind::granular, dir);
+    // A kind given against the layer's place: the granular law takes the strain at the layer's
+    // mid-depth times its thickness (the half-space has neither: an infinite evaluation depth),
+    // the subgrade law integrates the strain down to integration_depth below the layer's top
+    // (on a finite layer: through the layers below it).
+    const bool granular = L.unbound_rutting->kind == materials::UnboundRutKind::granular;
+    if (granular && last)
+      throw InputError(child_pointer(rw, "kind"),
+                       "\"granular\" needs a finite layer (its rut is the strain at mid-depth times the thickness), and the "
+                       "last layer is the half-space: use \"subgrade\" (the default there)");
+    if (!granular && !last)
+      throw InputError(child_pointer(rw, "kind"),
+                       fmt::format("\"subgrade\" integrates the strain down to integration_depth ({} m) below the layer's "
+                                   "top, through the layers below this {} m layer; it is for the last layer (the half-space): "
+                                   "use \"granular\" (the default here)",
+                                   io::format_number(L.unbound_rutting->integration_depth_m), io::format_number(L.spec.thickness_m)));
   }
   return L;
 }
@@ -88,6 +111,12 @@ Time parse_time(const json& v, const std::string& where) {
     const std::string w = child_pointer(where, "start_date");
     if (!v.contains("start_date")) throw InputError(w, "missing required field");
     t.start = parse_date(io::string_field(v, "start_date", where), w);
+    // 9999-12-31 wrote 5-digit years into distress.csv; with at most 100 years of life a start
+    // in this range keeps every date of the run at 4 digits.
+    if (t.start.year < kFirstStartYear || t.start.year > kLastStartYear)
+      throw InputError(w, fmt::format("must be a date in the years {} to {} (the design life, at most 100 years, then ends "
+                                      "with a 4-digit year), got \"{}\"",
+                                      kFirstStartYear, kLastStartYear, format_date(t.start)));
   }
   t.design_life_years = io::number(v, "design_life_years", where);
   if (!(t.design_life_years > 0.0) || t.design_life_years > 100.0)
@@ -239,11 +268,12 @@ DesignProject parse_design_project(const json& doc, const std::filesystem::path&
   p.directory = directory;
   if (doc.contains("name")) p.name = io::string_field(doc, "name", "");
   if (doc.contains("description")) p.description = io::string_field(doc, "description", "");
-  if (auto phi = optional_number(doc, "shift_factor", "")) p.shift_factor = positive(*phi, "/shift_factor");
+  if (auto phi = optional_number(doc, "shift_factor", "")) p.shift_factor = design_factor(*phi, "/shift_factor");
   auto it = doc.find("layers");
   if (it == doc.end()) throw InputError("/layers", "missing required field");
   if (!it->is_array() || it->size() < 2) throw InputError("/layers", "expected an array of at least two layers, got " + it->dump().substr(0, 80));
   bool below_unbound = false;
+  double asphalt_m = 0.0;
   for (std::size_t i = 0; i < it->size(); ++i) {
     const std::string w = child_pointer("/layers", i);
     p.layers.push_back(parse_design_layer((*it)[i], w, i + 1 == it->size(), directory, p.input_files));
@@ -251,6 +281,14 @@ DesignProject parse_design_project(const json& doc, const std::filesystem::path&
     if (L.kind == simulate::LayerKind::asphalt && below_unbound)
       throw InputError(child_pointer(w, "type"), "asphalt layers must be above every unbound layer");
     if (L.kind != simulate::LayerKind::asphalt) below_unbound = true;
+    if (L.kind == simulate::LayerKind::asphalt) {
+      asphalt_m += L.thickness_m;
+      if (asphalt_m > kMaxAsphaltThickness_m)
+        throw InputError(child_pointer(w, "thickness"),
+                         fmt::format("the asphalt layers down to this one are {} m thick; a design's asphalt may be at "
+                                     "most {} m thick in all (its rutting sublayers and climate depths are sized by it)",
+                                     io::format_number(asphalt_m), io::format_number(kMaxAsphaltThickness_m)));
+    }
     for (std::size_t j = 0; j < i; ++j)
       if (simulate::column_label(p.layers[j].spec.name) == simulate::column_label(L.name))
         throw InputError(child_pointer(w, "name"), "layer names \"" + p.layers[j].spec.name + "\" and \"" + L.name +

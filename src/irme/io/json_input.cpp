@@ -5,7 +5,10 @@
 #include <set>
 #include <vector>
 
+#include <fmt/core.h>
+
 #include "irme/core/error.hpp"
+#include "irme/core/ranges.hpp"
 #include "irme/core/utf8.hpp"
 #include "irme/io/csv.hpp"
 #include "irme/io/text_file.hpp"
@@ -231,6 +234,47 @@ std::string string_field(const json& object, std::string_view key, const std::st
 double positive(double value, const std::string& where) {
   if (!(value > 0.0) || !std::isfinite(value)) throw InputError(where, "must be > 0, got " + format_number(value));
   return value;
+}
+
+double layer_thickness(double value, const std::string& where) {
+  positive(value, where);
+  if (!kLayerThicknessRange_m.contains(value))
+    throw InputError(where, std::string("must be ") + kLayerThicknessRange_m.text + " (a pavement layer), got " +
+                                format_number(value) + " m");
+  return value;
+}
+
+namespace {
+bool is_control(unsigned char c) { return c < 0x20 || c == 0x7F; }
+}  // namespace
+
+std::string escaped(std::string_view text) {
+  std::string out = "\"";
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (is_control(c)) {
+      out += fmt::format("\\u{:04X}", unsigned(c));
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+
+const std::string& check_label(const std::string& text, const std::string& where) {
+  for (const char ch : text)
+    if (is_control(static_cast<unsigned char>(ch)))
+      throw InputError(where, "must not contain control characters (U+0000-U+001F, U+007F), got " + escaped(text));
+  return text;
 }
 
 }  // namespace irme::io

@@ -31,6 +31,7 @@ LayerCommon read_layer_common(const json& v, const std::string& where, bool last
     if (!n->is_string()) throw InputError(w, "expected a string, got " + n->dump());
     layer.name = n->get<std::string>();
     if (layer.name.empty()) throw InputError(w, "must not be empty");
+    io::check_label(layer.name, w);  // it labels CSV columns
   } else if (rules.name_required) {
     throw InputError(child_pointer(where, "name"), "missing required field");
   }
@@ -44,7 +45,7 @@ LayerCommon read_layer_common(const json& v, const std::string& where, bool last
                        "the last layer is the half-space and has no interface below it");
     layer.thickness_m = std::numeric_limits<double>::infinity();
   } else {
-    layer.thickness_m = io::positive(io::quantity(v, "thickness", Dimension::length_m, where), tw);
+    layer.thickness_m = io::layer_thickness(io::quantity(v, "thickness", Dimension::length_m, where), tw);
   }
   const auto nu = rules.default_poisson ? io::optional_number(v, "poisson", where).value_or(*rules.default_poisson)
                                         : io::number(v, "poisson", where);

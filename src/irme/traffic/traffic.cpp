@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "irme/core/error.hpp"
+#include "irme/io/csv.hpp"
 #include "irme/io/json_input.hpp"
 
 namespace irme::traffic {
@@ -328,7 +329,14 @@ AxleGroup read_group(const json& g, const std::string& where) {
   io::check_keys(g, {"name", "type", "per_truck", "brackets", "hourly_distribution"}, where);
   AxleGroup grp;
   grp.type = parse_group_type(g, where);
-  grp.name = g.contains("name") ? io::string_field(g, "name", where) : group_type_name(grp.type);
+  if (g.contains("name")) {
+    const std::string nw = io::child_pointer(where, "name");
+    grp.name = io::string_field(g, "name", where);
+    if (grp.name.empty()) throw InputError(nw, "must not be empty (leave \"name\" out for the type's name)");
+    io::check_label(grp.name, nw);  // it labels periods.csv's columns
+  } else {
+    grp.name = group_type_name(grp.type);
+  }
   grp.per_truck = io::number(g, "per_truck", where);
   if (!(grp.per_truck >= 0.0)) {
     throw InputError(io::child_pointer(where, "per_truck"), "must not be negative, got " + num(grp.per_truck));
@@ -511,7 +519,26 @@ Traffic read_traffic(const json& v, const std::string& where) {
   const json& gs = v.at("groups");
   if (!gs.is_array() || gs.empty())
     throw InputError(gptr, "expected a non-empty array of axle groups, got " + gs.dump());
-  for (std::size_t i = 0; i < gs.size(); ++i) t.groups.push_back(read_group(gs[i], io::child_pointer(gptr, i)));
+  for (std::size_t i = 0; i < gs.size(); ++i) {
+    const std::string w = io::child_pointer(gptr, i);
+    t.groups.push_back(read_group(gs[i], w));
+    // A group's name labels its columns of the design's periods.csv (strain_<layer>_<group>_...):
+    // two groups of one name (or label) would give two columns that cannot be told apart.
+    const std::string& name = t.groups.back().name;
+    for (std::size_t j = 0; j < i; ++j) {
+      const std::string& other = t.groups[j].name;
+      if (io::column_label(other) != io::column_label(name)) continue;
+      const std::string given = gs[i].contains("name") ? "" : " (the type's name: the group has no \"name\")";
+      throw InputError(io::child_pointer(w, "name"),
+                       other == name
+                           ? fmt::format("group name \"{}\"{} is also the name of {}; each group's name labels its "
+                                         "columns in periods.csv, give the groups different names",
+                                         name, given, io::child_pointer(gptr, j))
+                           : fmt::format("group names \"{}\" ({}) and \"{}\" give the same column label \"{}\" in "
+                                         "periods.csv; give the groups different names",
+                                         other, io::child_pointer(gptr, j), name, io::column_label(name)));
+    }
+  }
   if (t.traffic_index && !(t.esal_per_truck() > 0.0)) {
     throw InputError(
         io::child_pointer(vptr, "traffic_index"),
