@@ -57,6 +57,24 @@ namespace {
 // The far-field interpolation against direct evaluation of every position: the design example's
 // structure, groups (steering, single, tandem 1.31 m, tridem 1.25 m, duals 0.305 m) and five
 // wander positions, stations from near the surface to the subgrade.
+// A position the engine refuses (a tyre 100 km from a shallow station: too costly) is a
+// StationError naming the station, not the engine's internal "/points/<n>".
+TEST(GroupResponder, AnEngineRefusedPositionNamesItsStation) {
+  response::Structure s;
+  s.layers = {{0.063, 6e9, 0.35}, {0.3, 3e8, 0.35}, {response::kHalfSpace, 8e7, 0.4}};
+  const std::vector<engine::StrainStation> stations = {{0.3, 2, engine::StrainComponent::vertical_compression},
+                                                       {0.063, 1, engine::StrainComponent::max_principal}};
+  engine::GroupGeometry far{{{0.0, 0.0}, {1e6, 0.0}}, {0.0}};
+  try {
+    const engine::GroupResponder g(s, stations, {far}, {0.0}, 20e3, 700e3, {}, false);
+    FAIL() << "no error";
+  } catch (const engine::StationError& e) {
+    EXPECT_EQ(e.station(), 1u);  // the shallower one runs out first
+    EXPECT_EQ(e.where(), "/stations/1");
+    EXPECT_NE(e.message().find("too costly"), std::string::npos) << e.message();
+  }
+}
+
 TEST(GroupResponder, FarFieldInterpolationMatchesDirectEvaluation) {
   response::Structure s;
   s.layers = {{0.063, 3e9, 0.35}, {0.084, 6e9, 0.35}, {0.274, 2.5e8, 0.35}, {0.215, 1.3e8, 0.35}, {response::kHalfSpace, 6e7, 0.35}};

@@ -5,6 +5,8 @@
 // Sacramento example's spectrum.
 #include "irme/traffic/traffic.hpp"
 
+#include <tuple>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -268,6 +270,20 @@ TEST(ReadTraffic, RefusesBadInputNamingTheField) {
             }).rfind("/traffic/groups/0/brackets/0/load: ", 0),
             0u);
   EXPECT_EQ(with([](json& j) { j["volume"]["growth_rate"] = 1.5; }).rfind("/traffic/volume/growth_rate: ", 0), 0u);
+  // The truck's geometry and speed within plausible ranges (a 100 km axle spacing failed later in
+  // the strain model with a message about a point's depth).
+  for (const auto& [key, bad, text] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"tandem_axle_spacing", "100 km", "must be between 0.5 m and 5 m, got \"100 km\""},
+           {"tridem_axle_spacing", "0.1 m", "must be between 0.5 m and 5 m"},
+           {"dual_spacing", "3 m", "must be between 50 mm and 1 m"},
+           {"tyre_pressure", "1 kPa", "must be between 100 kPa and 3 MPa"},
+           {"speed", "1000 km/h", "must be between 0.1 km/h and 200 km/h"}}) {
+    const std::string e = with([&, key = key, bad = bad](json& j) { j[key] = bad; });
+    EXPECT_EQ(e.rfind("/traffic/" + key + ": " + text, 0), 0u) << e;
+  }
+  EXPECT_EQ(with([](json& j) { j["wander"] = {{"standard_deviation", "5 m"}}; }).rfind("/traffic/wander/standard_deviation: must be between 0 and 2 m", 0),
+            0u);
+  EXPECT_EQ(with([](json& j) { j["tandem_axle_spacing"] = "5 m"; j["dual_spacing"] = "50 mm"; }), "no error");
   EXPECT_EQ(with([](json& j) { j["groups"][0]["type"] = "quad"; }).rfind("/traffic/groups/0/type: ", 0), 0u);
   EXPECT_EQ(with([](json& j) {
               j["groups"][0]["brackets"][0]["load"] = "40 kPa";

@@ -720,6 +720,14 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
             responders[r] = std::make_unique<engine::GroupResponder>(layout[r], stations, geometry, offsets, refs[r],
                                                                      tr.geometry.tyre_pressure_Pa, so);
           });
+        } catch (const engine::StationError& e) {  // the layer whose evaluation point it is (its depth; the engine says why)
+          responders.clear();
+          const auto& st = stations[e.station()];
+          const std::size_t li = static_cast<std::size_t>(std::max(st.layer, 1) - 1);
+          throw InputError(fmt::format("/layers/{}", li),
+                           fmt::format("in the strain model of the design run, computed from the project: the evaluation "
+                                       "point of layer \"{}\" at depth {:.6g} m: {}",
+                                       layers[li].spec.name, st.z_m, e.message()));
         } catch (const InputError& e) {
           responders.clear();
           throw InputError(e.where(), std::string("in the strain model of the design run, computed from the project: ") + e.message());

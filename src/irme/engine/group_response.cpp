@@ -175,7 +175,13 @@ GroupResponder::GroupResponder(const response::Structure& layout, std::vector<St
     : stations_(std::move(stations)), groups_(std::move(groups)), offsets_(std::move(offsets)), tyre_load_N_(F) {
   const double a = response::CircularLoad::from_force_pressure(0.0, 0.0, F, p).radius_m;
   Plan plan = make_plan(stations_, groups_, offsets_, a, interpolate_far_field);
-  model_ = std::make_unique<response::ResponseModel>(make_model(layout, F, p, plan.points, options));
+  try {
+    model_ = std::make_unique<response::ResponseModel>(make_model(layout, F, p, plan.points, options));
+  } catch (const response::PointError& e) {  // an engine point is a position of one station: name the station
+    const auto st = static_cast<std::size_t>(std::upper_bound(plan.point_begin.begin(), plan.point_begin.end(), e.point()) -
+                                             plan.point_begin.begin()) - 1;
+    throw StationError(st, e.message());
+  }
   n_points_ = plan.points.size();
   far_ = std::move(plan.far);
   far_nodes_ = std::move(plan.far_nodes);

@@ -29,9 +29,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "irme/core/error.hpp"
 #include "irme/response/layered_elastic.hpp"
 
 namespace irme::engine {
@@ -53,12 +55,25 @@ struct GroupGeometry {
   std::vector<double> application_x_m;       // x of the evaluation point of each counted application
 };
 
+// The response engine refused an evaluation position of station `station()` (e.g. a point it
+// cannot resolve): where() is "/stations/<i>", for the caller to name its own field.
+class StationError : public InputError {
+ public:
+  StationError(std::size_t station, std::string message)
+      : InputError("/stations/" + std::to_string(station), std::move(message)), station_(station) {}
+  std::size_t station() const noexcept { return station_; }
+
+ private:
+  std::size_t station_;
+};
+
 class GroupResponder {
  public:
   // `layout` fixes the thicknesses (and the initial wavenumber grid); `options` are the response
   // engine's (kernel_order, the grid's reference depth, a shared radial weight cache, ...; the
   // engine's principal values and displacements are not computed); `interpolate_far_field` false
-  // evaluates every position directly. Throws InputError as the response engine does.
+  // evaluates every position directly. Throws InputError as the response engine does, a
+  // StationError for a position the engine refuses.
   GroupResponder(const response::Structure& layout, std::vector<StrainStation> stations, std::vector<GroupGeometry> groups,
                  std::vector<double> lateral_offsets_m, double tyre_load_N, double tyre_pressure_Pa,
                  const response::SolverOptions& options = {}, bool interpolate_far_field = true);

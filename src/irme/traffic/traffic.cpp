@@ -263,6 +263,16 @@ double positive_quantity(const json& o, std::string_view key, const Dimension& d
   return *v;
 }
 
+// A positive quantity within [lo, hi] (the plausible range of a truck's geometry or speed: beyond
+// it a value is a unit or typing mistake, and a 100 km axle spacing made the strain model
+// refuse a point far from the tyres with a message about depths).
+double ranged_quantity(const json& o, std::string_view key, const Dimension& dim, const std::string& where, double fallback,
+                       double lo, double hi, const char* range) {
+  const double v = positive_quantity(o, key, dim, where, fallback);
+  if (!(v >= lo && v <= hi)) throw InputError(io::child_pointer(where, key), fmt::format("must be {}, got {}", range, o.at(key).dump()));
+  return v;
+}
+
 // Shares from {"percent": [...]} or {"counts": [...]} style arrays: `values` are the raw numbers
 // at `where` (pointer of the array); percent must sum to 100 ± 0.05 (rounded published tables),
 // counts must be ≥ 0 with a positive total. Returns fractions summing to 1.
@@ -461,23 +471,24 @@ Traffic read_traffic(const json& v, const std::string& where) {
       throw InputError(io::child_pointer(vptr, "growth"), "expected \"yearly\" or \"continuous\", got \"" + g + "\"");
   }
   // Geometry, speed
-  t.geometry.tyre_pressure_Pa =
-      positive_quantity(v, "tyre_pressure", Dimension::stress_Pa, where, t.geometry.tyre_pressure_Pa);
+  t.geometry.tyre_pressure_Pa = ranged_quantity(v, "tyre_pressure", Dimension::stress_Pa, where, t.geometry.tyre_pressure_Pa,
+                                                100e3, 3e6, "between 100 kPa and 3 MPa");
   t.geometry.dual_spacing_m =
-      positive_quantity(v, "dual_spacing", Dimension::length_m, where, t.geometry.dual_spacing_m);
-  t.geometry.tandem_axle_spacing_m =
-      positive_quantity(v, "tandem_axle_spacing", Dimension::length_m, where, t.geometry.tandem_axle_spacing_m);
-  t.geometry.tridem_axle_spacing_m =
-      positive_quantity(v, "tridem_axle_spacing", Dimension::length_m, where, t.geometry.tridem_axle_spacing_m);
-  t.speed_m_per_s = positive_quantity(v, "speed", Dimension::speed_m_per_s, where, t.speed_m_per_s);
+      ranged_quantity(v, "dual_spacing", Dimension::length_m, where, t.geometry.dual_spacing_m, 0.05, 1.0, "between 50 mm and 1 m");
+  t.geometry.tandem_axle_spacing_m = ranged_quantity(v, "tandem_axle_spacing", Dimension::length_m, where,
+                                                     t.geometry.tandem_axle_spacing_m, 0.5, 5.0, "between 0.5 m and 5 m");
+  t.geometry.tridem_axle_spacing_m = ranged_quantity(v, "tridem_axle_spacing", Dimension::length_m, where,
+                                                     t.geometry.tridem_axle_spacing_m, 0.5, 5.0, "between 0.5 m and 5 m");
+  t.speed_m_per_s = ranged_quantity(v, "speed", Dimension::speed_m_per_s, where, t.speed_m_per_s, 0.1 / 3.6, 200.0 / 3.6,
+                                    "between 0.1 km/h and 200 km/h");
   // Wander
   if (v.contains("wander")) {
     const std::string wptr = io::child_pointer(where, "wander");
     const json& w = v.at("wander");
     io::check_keys(w, {"standard_deviation", "positions", "method"}, wptr);
     if (auto sd = io::optional_quantity(w, "standard_deviation", Dimension::length_m, wptr)) {
-      if (!(*sd >= 0.0))
-        throw InputError(io::child_pointer(wptr, "standard_deviation"), "must not be negative, got " + num(*sd));
+      if (!(*sd >= 0.0 && *sd <= 2.0))
+        throw InputError(io::child_pointer(wptr, "standard_deviation"), "must be between 0 and 2 m, got " + num(*sd));
       t.wander.standard_deviation_m = *sd;
     }
     if (auto n = io::optional_number(w, "positions", wptr)) {
