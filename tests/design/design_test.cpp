@@ -9,6 +9,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/core.h>
@@ -170,16 +171,20 @@ TEST(DesignExact, FastMethodWithinHalfAPercentOfBruteForce) {
   expect_fast_near_exact(fast, exact, "synthetic, 1 year");
 }
 
+// The fast and the brute-force runs of a project, on one precomputation of its temperatures.
+std::pair<irme::design::DesignResult, irme::design::DesignResult> fast_and_exact(const DesignProject& p) {
+  irme::design::DesignRunOptions o;
+  o.temperatures = irme::design::precompute_temperatures(p);
+  auto fast = irme::design::run_design(p, o);
+  o.exact = true;
+  return {std::move(fast), irme::design::run_design(p, o)};
+}
+
 // The same comparison on the bundled Sacramento example (its climate, traffic and structure),
 // shortened to its first 2 years so that the brute force takes about a second: the first years
 // carry the fastest damage and rut growth, where the interpolation matters most.
 TEST(DesignExact, FastMethodWithinHalfAPercentOfBruteForceOnTheExample) {
-  DesignProject p = example_first_years(2.0);
-  irme::design::DesignRunOptions o;
-  o.temperatures = irme::design::precompute_temperatures(p);
-  const auto fast = irme::design::run_design(p, o);
-  o.exact = true;
-  const auto exact = irme::design::run_design(p, o);
+  const auto [fast, exact] = fast_and_exact(example_first_years(2.0));
   ASSERT_TRUE(fast.usable && exact.usable);
   EXPECT_LT(fast.solves * 5, exact.solves);
   EXPECT_GT(exact.increments.back().damage[0], 0.01);  // not trivially small
@@ -196,11 +201,7 @@ TEST(DesignExact, AWideSpectrumStaysWithinHalfAPercentOfBruteForce) {
   auto& steering = p.traffic.groups.front();
   ASSERT_EQ(steering.type, irme::traffic::GroupType::steering);
   steering.brackets.front().load_N = 100.0;
-  irme::design::DesignRunOptions o;
-  o.temperatures = irme::design::precompute_temperatures(p);
-  const auto fast = irme::design::run_design(p, o);
-  o.exact = true;
-  const auto exact = irme::design::run_design(p, o);
+  const auto [fast, exact] = fast_and_exact(p);
   ASSERT_TRUE(fast.usable && exact.usable);
   EXPECT_EQ(fast.reference_loads, 11u);
   EXPECT_GT(exact.increments.back().rut_m[1], 1e-3);
