@@ -38,6 +38,10 @@ void run_modulus(const ModulusOptions& o) {
     throw irme::InputError("--temperature", "temperature must be above absolute zero (-273.15 C), got " +
                                                 o.temperature);
   }
+  if (!irme::kTemperatureRange_C.contains(T)) {  // as fatigue-test and the lab files
+    throw irme::InputError("--temperature", std::string("temperature must be ") + irme::kTemperatureRange_C.text +
+                                                ", got " + o.temperature);
+  }
   double lt = 0.0;
   if (!o.frequency.empty()) {
     const double f = irme::parse_quantity(o.frequency, irme::Dimension::frequency_Hz, "--frequency");

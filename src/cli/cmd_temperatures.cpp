@@ -43,6 +43,8 @@ std::vector<double> parse_depths(const std::string& text) {
     const std::string item = text.substr(start, comma - start);
     const double z = irme::parse_quantity(item, irme::Dimension::length_m, "--depths");
     if (!(z >= 0.0)) throw irme::InputError("--depths", "a depth must be >= 0, got \"" + item + "\"");
+    if (std::find(out.begin(), out.end(), z) != out.end())
+      throw irme::InputError("--depths", "the depth \"" + item + "\" is given twice");
     out.push_back(z);
     start = comma + 1;
   }

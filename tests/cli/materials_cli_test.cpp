@@ -84,7 +84,9 @@ TEST_F(MaterialsCli, ModulusRejectsBadOptions) {
                         Case{"--temperature 20 --frequency 10 --damage 1", "--damage", "1"},
                         Case{"--temperature 20 --frequency 10 --damage -0.1", "--damage", "-0.1"},
                         Case{"--temperature 20", "--frequency", "--loading-time"},
-                        Case{"--temperature -300 --frequency 10", "--temperature", "-300"}}) {
+                        Case{"--temperature -300 --frequency 10", "--temperature", "-300"},
+                        Case{"--temperature -200 --frequency 10", "--temperature", "between -100 C and 300 C, got -200"},
+                        Case{"--temperature 1000 --frequency 10", "--temperature", "1000"}}) {
     const CliRun r = run("modulus " + m + " " + c.args);
     EXPECT_EQ(r.code, 2) << c.args;
     EXPECT_NE(r.err.find("error: " + c.where), std::string::npos) << r.err;
@@ -93,6 +95,12 @@ TEST_F(MaterialsCli, ModulusRejectsBadOptions) {
   const CliRun r = run("modulus '" + (dir_ / "absent.json").string() + "' --temperature 20 --frequency 10");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("absent.json"), std::string::npos) << r.err;
+  // fatigue-test's strain within a lab file's range (1e-9 and 1e7 microstrain were simulated).
+  for (const char* strain : {"1e-9", "1e7"}) {
+    const CliRun f = run("fatigue-test " + m + " --temperature 20 --frequency 10 --strain " + strain + " -o '" + (dir_ / "f.csv").string() + "'");
+    EXPECT_EQ(f.code, 2) << strain;
+    EXPECT_NE(f.err.find("error: --strain: strain must be between 0.001 and 1e6 microstrain"), std::string::npos) << f.err;
+  }
 }
 
 TEST_F(MaterialsCli, FatigueTestReachesHalfStiffnessAtTheReferenceCycles) {

@@ -199,6 +199,7 @@ TEST_F(TemperaturesCli, StrictKeysAndOptions) {
   expect_bad("--set /climate/weather_columns/wind=W", {"/climate/weather_columns/wind", "unknown weather column"});
   expect_bad("--depths \"0,5 furlongs\"", {"--depths", "furlongs"});
   expect_bad("--depths 9", {"--depths", "9", "deep depth"});
+  expect_bad("--depths \"0,0,0.1\"", {"--depths", "\"0\" is given twice"});
   expect_bad("--years 0", {"--years", "0"});
   expect_bad("--set /layers/2/type=concrete", {"/layers/2/type", "concrete"});
 }

@@ -20,6 +20,8 @@ inline constexpr ValueRange kModulusRange_Pa{1e3, 1e13, "between 1 kPa and 1e13 
 // Loading frequency of a laboratory test (Hz) and loading time (s).
 inline constexpr ValueRange kFrequencyRange_Hz{1e-6, 1e6, "between 1e-6 Hz and 1e6 Hz"};
 inline constexpr ValueRange kLoadingTimeRange_s{1e-9, 1e9, "between 1e-9 s and 1e9 s"};
+// Strain of a laboratory beam or a computed response (microstrain).
+inline constexpr ValueRange kStrainRange_microstrain{1e-3, 1e6, "between 0.001 and 1e6 microstrain"};
 // Temperature of asphalt (°C).
 inline constexpr ValueRange kTemperatureRange_C{-100.0, 300.0, "between -100 C and 300 C"};
 // Temperature in a pavement in service (°C), wherever one is given (surface and depth tables,

@@ -9,6 +9,7 @@
 #include <fmt/core.h>
 
 #include "irme/core/error.hpp"
+#include "irme/core/ranges.hpp"
 
 namespace irme::identify {
 namespace {
@@ -97,7 +98,7 @@ struct Range {
 constexpr Range kTemperature{-100.0, 300.0, "between -100 and 300 °C"};
 constexpr Range kFrequency{1e-6, 1e6, "between 1e-6 and 1e6 Hz"};
 constexpr Range kModulus{1e-12, 1e7, "between 1e-12 and 1e7 MPa"};
-constexpr Range kStrain{1e-3, 1e6, "between 0.001 and 1e6 microstrain"};
+constexpr Range kStrain{kStrainRange_microstrain.min, kStrainRange_microstrain.max, "between 0.001 and 1e6 microstrain"};
 constexpr Range kCycles{1e-3, 1e15, "between 0.001 and 1e15 cycles"};
 
 double read_value(const io::CsvTable& t, std::size_t row, const ColumnReader& c, Sign sign, const Range& range) {

@@ -118,6 +118,9 @@ void check_beam_test(const FatigueModel& fatigue, const BeamTest& beam, const Be
     throw InputError(fields.strain,
                      fmt::format("strain (microstrain) must be positive, got {}", beam.strain_microstrain));
   }
+  if (!kStrainRange_microstrain.contains(beam.strain_microstrain)) {  // as a lab file's strain column
+    throw InputError(fields.strain, fmt::format("strain must be {}, got {}", kStrainRange_microstrain.text, beam.strain_microstrain));
+  }
   if (!(beam.shift_factor > 0.0 && std::isfinite(beam.shift_factor))) {
     throw InputError(fields.shift_factor, fmt::format("shift factor must be positive, got {}", beam.shift_factor));
   }
