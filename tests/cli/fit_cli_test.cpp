@@ -127,6 +127,10 @@ TEST_F(FitCli, BadInputExitsTwoAndWritesNothing) {
 
   r = run("fit master-curve " + kLab + "top-lift/frequency_sweep.csv --column modulus_MPa -o " + path("out.json"));
   EXPECT_EQ(r.code, 2);
+  // A mapping to a name no lab file reads (it failed later as "missing modulus column").
+  r = run("fit master-curve " + kLab + "top-lift/frequency_sweep.csv --column bogus=modulus_MPa -o " + path("out.json"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("error: --column: no lab column is called 'bogus' (mapped from 'modulus_MPa')"), std::string::npos) << r.err;
 
   // Fatigue: α1 with one temperature, an unknown --free name, strain not positive.
   ASSERT_EQ(run("fit master-curve " + kLab + "top-lift/frequency_sweep.csv -o " + path("mc.json")).code, 0);

@@ -127,6 +127,15 @@ double median(std::vector<double> v) {
 }  // namespace
 
 void prepare_table(io::CsvTable& table, const LabCsvOptions& options) {
+  // A mapping to a name no lab file reads is a typo (it used to fail later as a missing column).
+  std::vector<std::string> names = {"specimen"};
+  for (const auto& list : {temperature_variants(), frequency_variants(), modulus_variants("modulus"),
+                           modulus_variants("stiffness"), strain_variants(), cycles_variants()})
+    for (const auto& v : list) names.push_back(v.header);
+  for (const auto& [canonical, header] : options.columns)
+    if (std::find(names.begin(), names.end(), canonical) == names.end())
+      throw InputError("--column", fmt::format("no lab column is called '{}' (mapped from '{}'); the names are: {}", canonical,
+                                               header, join(names)));
   if (!options.columns.empty()) io::rename_columns(table, options.columns);
   for (const auto& [column, value] : options.where) io::select_rows(table, column, value);
   if (table.rows.empty()) throw InputError(table.source, "no data rows");
