@@ -44,12 +44,16 @@ TEST_F(Robustness, DirectoryGivenAsInputIsExit2) {
   }
 }
 
-// A vanishing strain gave "after inf cycles" and a last CSV row "inf,nan,nan,nan" (exit 0).
+// A vanishing strain gave "after inf cycles" and a last CSV row "inf,nan,nan,nan" (exit 0); a
+// shift factor of 1e300, 5e306 cycles. Both are held to their ranges (a lab file's strain, a
+// design file's shift factor) before the law is evaluated.
 TEST_F(Robustness, FatigueTestThatNeverEndsIsExit2AndWritesNothing) {
-  const auto r = run("fatigue-test " + kTopLift + " --temperature 20 --frequency 10 --strain 1e-300 -o " + path("b.csv"));
+  auto r = run("fatigue-test " + kTopLift + " --temperature 20 --frequency 10 --strain 1e-300 -o " + path("b.csv"));
   EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_EQ(r.err, "error: --strain: the fatigue law gives inf cycles to stiffness ratio 0.2 at 1e-300 microstrain, "
-                   "20 C and 10 Hz: the strain (or shift factor) is outside any usable range\n");
+  EXPECT_EQ(r.err, "error: --strain: strain must be between 0.001 and 1e6 microstrain, got 1e-300\n");
+  r = run("fatigue-test " + kTopLift + " --temperature 20 --frequency 10 --strain 200 --shift-factor 1e300 -o " + path("b.csv"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err, "error: --shift-factor: shift factor must be between 0.01 and 100, got 1e+300\n");
   EXPECT_FALSE(fs::exists(path("b.csv")));
 }
 

@@ -124,6 +124,9 @@ void check_beam_test(const FatigueModel& fatigue, const BeamTest& beam, const Be
   if (!(beam.shift_factor > 0.0 && std::isfinite(beam.shift_factor))) {
     throw InputError(fields.shift_factor, fmt::format("shift factor must be positive, got {}", beam.shift_factor));
   }
+  if (!kDesignFactorRange.contains(beam.shift_factor)) {  // as a design file's shift_factor (1e300 gave 5e306 cycles)
+    throw InputError(fields.shift_factor, fmt::format("shift factor must be {}, got {}", kDesignFactorRange.text, beam.shift_factor));
+  }
   // alpha0 and alpha1 are each in range, but together they may still make a = exp(alpha0 +
   // alpha1*T) absurd at this temperature.
   if (const double a = damage_exponent(fatigue, T); !(a >= 1e-3 && a <= 1e3)) {
