@@ -854,10 +854,7 @@ DesignResult run_design(const DesignProject& p, const DesignRunOptions& options)
         }
         const double asym = u.subgrade ? materials::subgrade_rut_asymptote_m(law, coef, e_top / nsum, e_2 / nsum)
                                        : materials::granular_rut_asymptote_m(law, coef, e_top / nsum, h[u.layer]);
-        const double d1 = materials::tseng_lytton_rut_after(asym, coef, s.delta_m[j], nsum);
-        if (!std::isfinite(asym) || !std::isfinite(d1))
-          throw engine::StepFailure(fmt::format("the permanent deformation of layer \"{}\" is {} m (its asymptote {} m)",
-                                                layers[u.layer].spec.name, d1, asym));
+        const double d1 = materials::tseng_lytton_rut_after(asym, coef, s.delta_m[j], nsum);  // NaN/inf: the class's check below
         cp.rut_increment_m[u.layer] += d1 - s.delta_m[j];
         trial.delta_m[j] = d1;
       }
